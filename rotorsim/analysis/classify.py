@@ -1,0 +1,130 @@
+"""Mode labels: family, order within the family, nodal diameter.
+
+Shared by every method (MBS, FE, analytic) so that labels mean the same
+whichever produced the mode:
+
+- **family** from the modal strain-energy shares per DOF kind (axial ->
+  ``elongation``, ``torsion``, ``flap``, ``lag``, ``hub``): the largest blade
+  kind wins. A mode is ``hub`` only when the hub springs hold the largest
+  strain-energy share *and* the rigid-hub kinetic energy (the blades carried
+  rigidly by the hub motion, the hub block of phi^H M phi over the total) is
+  at least :data:`HUB_KINETIC_MIN`: a blade mode that merely loads a stiff hub
+  (the 2nd 1K lag mode of the paper's Table 10, hub strain share 0.57 but
+  kinetic share 0.35) stays a blade mode, while the paper's "3p hub-lag"
+  modes (kinetic shares 0.9 - 1.4) are hub modes.
+- **nodal diameter** K from the blade-to-blade phase: each blade's part of
+  the mode is projected on the largest blade's part, and the discrete Fourier
+  transform of these N numbers over the blade azimuths has its largest
+  power at K (folded, K and N - K are the same class). 0 = collective,
+  1 = cyclic, 2 .. N/2 reactionless (N/2 = differential for even N).
+- **order** counts modes of one (family, K) class upward in frequency; a
+  class with 0 < K < N/2 holds two modes per order (the cosine and sine, or
+  progressive and regressive, pair).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["FAMILY_OF_KIND", "KINDS", "ModeLabel", "label_modes", "nodal_diameter"]
+
+HUB_KINETIC_MIN = 0.5
+KINDS: tuple[str, ...] = ("axial", "torsion", "flap", "lag", "hub")
+FAMILY_OF_KIND = {"axial": "elongation", "torsion": "torsion", "flap": "flap", "lag": "lag",
+                  "hub": "hub"}
+
+
+@dataclass(frozen=True)
+class ModeLabel:
+    """Label of one mode.
+
+    Attributes
+    ----------
+    family : str
+        ``flap``, ``lag``, ``torsion``, ``elongation`` or ``hub``.
+    order : int
+        1 for the lowest mode of its (family, nodal diameter) class.
+    nodal_diameter : int or None
+        K, None for a single blade.
+    shares : dict
+        Strain-energy share [-] per DOF kind (sums to 1).
+    """
+
+    family: str
+    order: int
+    nodal_diameter: int | None
+    shares: dict[str, float]
+
+
+def nodal_diameter(blade_vectors: np.ndarray, weights: np.ndarray) -> int:
+    """Nodal diameter K of one mode from its per-blade parts.
+
+    Parameters
+    ----------
+    blade_vectors : numpy.ndarray
+        Complex (n_blades, n_blade_dofs): each blade's part of the mode.
+    weights : numpy.ndarray
+        Positive (n_blade_dofs,) weights of an energy-like norm.
+    """
+    n = blade_vectors.shape[0]
+    norms = np.einsum("kd,d,kd->k", blade_vectors.conj(), weights, blade_vectors).real
+    ref = blade_vectors[int(np.argmax(norms))]
+    q = blade_vectors @ (weights * ref.conj())
+    power = np.abs(np.fft.fft(q)) ** 2
+    folded = np.zeros(n // 2 + 1)
+    for k in range(n):
+        folded[min(k, n - k)] += power[k]
+    return int(np.argmax(folded))
+
+
+def pair_multiplicity(k: int | None, n_blades: int) -> int:
+    """Modes per order in a class of nodal diameter ``k`` (1 or 2)."""
+    if k is None or k == 0 or 2 * k == n_blades:
+        return 1
+    return 2
+
+
+def label_modes(
+    frequencies_hz: np.ndarray,
+    shares: dict[str, np.ndarray],
+    blade_vectors: np.ndarray | None,
+    weights: np.ndarray | None,
+    hub_kinetic: np.ndarray | None = None,
+) -> list[ModeLabel]:
+    """Label modes given in ascending frequency.
+
+    Parameters
+    ----------
+    frequencies_hz : numpy.ndarray
+        (m,) frequencies [Hz], ascending.
+    shares : dict
+        Per kind in :data:`KINDS`, (m,) strain-energy shares.
+    blade_vectors : numpy.ndarray or None
+        Complex (m, n_blades, n_blade_dofs), or None for a single blade.
+    weights : numpy.ndarray or None
+        (n_blade_dofs,) weights for :func:`nodal_diameter`.
+    hub_kinetic : numpy.ndarray or None
+        (m,) rigid-hub kinetic-energy share; None treats it as 1 (strain
+        energy alone decides).
+    """
+    m = len(frequencies_hz)
+    n_blades = 1 if blade_vectors is None else blade_vectors.shape[1]
+    labels = []
+    counts: dict[tuple[str, int | None], int] = {}
+    for i in range(m):
+        sh = {k: float(shares[k][i]) if k in shares else 0.0 for k in KINDS}
+        blade_kind = max(KINDS[:-1], key=lambda k: sh[k])
+        is_hub = sh["hub"] > sh[blade_kind] and (
+            hub_kinetic is None or hub_kinetic[i] >= HUB_KINETIC_MIN
+        )
+        family = "hub" if is_hub else FAMILY_OF_KIND[blade_kind]
+        kd = None
+        if n_blades > 1 and blade_vectors is not None and weights is not None:
+            kd = nodal_diameter(blade_vectors[i], weights)
+        rank = counts.get((family, kd), 0)
+        counts[(family, kd)] = rank + 1
+        order = rank // pair_multiplicity(kd, n_blades) + 1
+        labels.append(ModeLabel(family=family, order=order, nodal_diameter=kd, shares=sh))
+    return labels

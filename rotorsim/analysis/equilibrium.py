@@ -1,0 +1,161 @@
+"""Spun-up equilibrium at a prescribed rotor speed.
+
+At constant rotor speed the blades settle where the joint springs balance
+the centrifugal loads. In joint coordinates this is the state with all
+non-drive joint accelerations zero while the drive turns at Omega; it is
+found directly by Newton's method on the inverse-dynamics residual
+``qfrc_inverse(q, v, a=0)`` with the Jacobian from ``mjd_inverseFD``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from rotorsim.build import fingerprint
+from rotorsim.build.names import DRIVE_JOINT
+
+__all__ = ["Equilibrium", "EquilibriumError", "drive_dof", "equilibrium", "state_data"]
+
+
+class EquilibriumError(RuntimeError):
+    """Newton's method did not reach the spun-up equilibrium."""
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """A spun-up equilibrium.
+
+    Attributes
+    ----------
+    speed_hz : float
+        Rotor speed n [Hz]; Omega = 2 pi n [rad/s].
+    qpos : numpy.ndarray
+        Joint positions [m, rad] (drive angle 0).
+    qvel : numpy.ndarray
+        Joint velocities [m/s, rad/s]: Omega on the drive, zero elsewhere.
+    residual : float
+        Largest non-drive joint acceleration left [m/s^2 or rad/s^2].
+    iterations : int
+        Newton iterations taken.
+    fingerprint : str
+        Fingerprint of the model it belongs to.
+    """
+
+    speed_hz: float
+    qpos: np.ndarray
+    qvel: np.ndarray
+    residual: float
+    iterations: int
+    fingerprint: str
+
+    @property
+    def omega(self) -> float:
+        """Rotor speed Omega [rad/s]."""
+        return 2.0 * math.pi * self.speed_hz
+
+
+def drive_dof(model: mujoco.MjModel) -> int:
+    """DOF index of the drive joint."""
+    jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, DRIVE_JOINT)
+    if jid < 0:
+        raise ValueError("model has no 'drive' joint: was it built by rotorsim?")
+    return int(model.jnt_dofadr[jid])
+
+
+def state_data(model: mujoco.MjModel, eq: Equilibrium) -> mujoco.MjData:
+    """A fresh ``MjData`` set to the equilibrium state (controls hold the speed)."""
+    data = mujoco.MjData(model)
+    data.qpos[:] = eq.qpos
+    data.qvel[:] = eq.qvel
+    data.ctrl[:] = 0.0
+    if model.nu:
+        data.ctrl[0] = eq.omega
+    mujoco.mj_forward(model, data)
+    return data
+
+
+def _accel_residual(model: mujoco.MjModel, data: mujoco.MjData, keep: np.ndarray) -> float:
+    mujoco.mj_forward(model, data)
+    return float(np.max(np.abs(data.qacc[keep]))) if keep.size else 0.0
+
+
+def equilibrium(
+    model: mujoco.MjModel,
+    speed_hz: float,
+    *,
+    tol: float = 1e-8,
+    max_iter: int = 25,
+    qpos_guess: np.ndarray | None = None,
+) -> Equilibrium:
+    """Solve for the equilibrium at rotor speed ``speed_hz``.
+
+    Parameters
+    ----------
+    model : mujoco.MjModel
+        A rotor model built by :func:`rotorsim.build.build_model`.
+    speed_hz : float
+        Rotor speed n [Hz].
+    tol : float
+        Convergence tolerance on the largest non-drive joint acceleration
+        [m/s^2 or rad/s^2].
+    max_iter : int
+        Newton iterations allowed before :class:`EquilibriumError`.
+    qpos_guess : numpy.ndarray, optional
+        Starting joint positions (e.g. the equilibrium at a nearby speed).
+
+    Returns
+    -------
+    Equilibrium
+    """
+    if not math.isfinite(speed_hz):
+        raise ValueError(f"speed_hz must be finite, got {speed_hz!r}")
+    nv = model.nv
+    if model.nq != nv:
+        raise ValueError("rotorsim models have only hinge and slide joints (nq == nv)")
+    drive = drive_dof(model)
+    keep = np.array([i for i in range(nv) if i != drive], dtype=int)
+    omega = 2.0 * math.pi * speed_hz
+    data = mujoco.MjData(model)
+    data.qpos[:] = model.qpos0 if qpos_guess is None else qpos_guess
+    data.qpos[drive] = 0.0
+    data.qvel[:] = 0.0
+    data.qvel[drive] = omega
+    if model.nu:
+        data.ctrl[0] = omega
+
+    dfdq = np.zeros((nv, nv))
+    jac = None
+    residual = _accel_residual(model, data, keep)
+    it = 0
+    while residual > tol:
+        if it >= max_iter:
+            raise EquilibriumError(
+                f"equilibrium at {speed_hz} Hz did not converge in {max_iter} iterations "
+                f"(largest joint acceleration {residual:.3g}, tolerance {tol:.3g})"
+            )
+        data.qacc[:] = 0.0
+        mujoco.mj_inverse(model, data)
+        force = data.qfrc_inverse[keep].copy()
+        if jac is None or it % 4 == 3:
+            # A chord (modified Newton) step reuses the Jacobian: the
+            # geometry changes little, so it still converges in a few steps.
+            mujoco.mjd_inverseFD(model, data, 1e-6, 0, dfdq, None, None, None, None, None, None)
+            jac = dfdq.T[np.ix_(keep, keep)]
+        data.qpos[keep] -= np.linalg.solve(jac, force)
+        it += 1
+        new = _accel_residual(model, data, keep)
+        if not math.isfinite(new):
+            raise EquilibriumError(f"equilibrium at {speed_hz} Hz diverged (NaN state)")
+        residual = new
+    return Equilibrium(
+        speed_hz=float(speed_hz),
+        qpos=data.qpos.copy(),
+        qvel=data.qvel.copy(),
+        residual=residual,
+        iterations=it,
+        fingerprint=fingerprint(model),
+    )

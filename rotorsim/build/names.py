@@ -1,0 +1,109 @@
+"""The naming scheme of every generated model: names are the API.
+
+Classification, logging and replay read DOFs by name, so the scheme is fixed:
+
+=========================  ===================================================
+``rotor``                  body spinning about z on the ``drive`` hinge
+``drive``                  spin hinge (z), carries the ``drive`` actuator
+``hub``                    hub node body (only with a compliant hub)
+``hub/x`` ... ``hub/rz``   hub spring joints: slides along and hinges about the
+                           rotating hub axes x, y, z
+``blade{k}/``              prefix of everything of blade k (k = 0 .. N-1, at
+                           azimuth 2 pi k / N), attached at frame ``blade{k}``
+``blade{k}/root``          geom of the rigid root piece (Hencky scheme)
+``blade{k}/seg{i}``        rigid body i of blade k (i = 00 .. N-1, root first,
+                           zero padded to at least two digits)
+``blade{k}/seg{i}/{dof}``  joint at the inboard end of body i, dof one of
+                           ``axial`` (slide x), ``torsion`` (hinge x), ``flap``
+                           (hinge -y: positive = tip up), ``lag`` (hinge z:
+                           positive = tip forward in the direction of rotation)
+``blade{k}/tip``           site at the blade tip
+=========================  ===================================================
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+__all__ = [
+    "DRIVE_JOINT",
+    "HUB_BODY",
+    "ROTOR_BODY",
+    "DofName",
+    "blade_prefix",
+    "hub_joint",
+    "parse_dof",
+    "segment_body",
+    "segment_joint",
+    "segment_width",
+]
+
+ROTOR_BODY = "rotor"
+DRIVE_JOINT = "drive"
+DRIVE_ACTUATOR = "drive"
+HUB_BODY = "hub"
+
+
+def segment_width(n_bodies: int) -> int:
+    """Digits used for segment numbers of a blade with ``n_bodies`` bodies."""
+    return max(2, len(str(n_bodies - 1)))
+
+
+def blade_prefix(k: int) -> str:
+    """Name prefix of blade ``k``, e.g. ``"blade2/"``."""
+    return f"blade{k}/"
+
+
+def segment_body(i: int, width: int = 2) -> str:
+    """Unprefixed body name of segment ``i``, e.g. ``"seg07"``."""
+    return f"seg{i:0{width}d}"
+
+
+def segment_joint(i: int, dof: str, width: int = 2) -> str:
+    """Unprefixed joint name, e.g. ``"seg07/flap"``."""
+    return f"{segment_body(i, width)}/{dof}"
+
+
+def hub_joint(dof: str) -> str:
+    """Hub spring joint name, e.g. ``"hub/rx"``."""
+    return f"{HUB_BODY}/{dof}"
+
+
+_BLADE_RE = re.compile(r"^blade(\d+)/seg(\d+)/(axial|torsion|flap|lag)$")
+_HUB_RE = re.compile(r"^hub/(x|y|z|rx|ry|rz)$")
+
+
+@dataclass(frozen=True)
+class DofName:
+    """A parsed joint name.
+
+    Attributes
+    ----------
+    kind : str
+        ``"axial"``, ``"torsion"``, ``"flap"``, ``"lag"``, ``"hub"`` or ``"drive"``.
+    blade : int
+        Blade index, -1 for hub and drive joints.
+    segment : int
+        Segment index, -1 for hub and drive joints.
+    axis : str
+        Hub DOF (``"x"`` ... ``"rz"``) for hub joints, else ``""``.
+    """
+
+    kind: str
+    blade: int = -1
+    segment: int = -1
+    axis: str = ""
+
+
+def parse_dof(name: str) -> DofName:
+    """Parse a joint name of the scheme; ``ValueError`` for any other name."""
+    if name == DRIVE_JOINT:
+        return DofName("drive")
+    m = _BLADE_RE.match(name)
+    if m:
+        return DofName(m.group(3), int(m.group(1)), int(m.group(2)))
+    m = _HUB_RE.match(name)
+    if m:
+        return DofName("hub", axis=m.group(1))
+    raise ValueError(f"joint name {name!r} is not in rotorsim's naming scheme")

@@ -1,0 +1,1 @@
+"""Independent references: the paper's tables, a rotating-beam FE, analytic models."""

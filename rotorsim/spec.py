@@ -1,0 +1,585 @@
+"""Description layer: frozen, validated rotor descriptions in SI units.
+
+A rotor is described by four dataclasses, innermost first:
+
+- :class:`BeamSection` -- stiffness and mass properties of a blade section;
+- :class:`BladeSpec` -- a straight blade made of one section, its rigid-body
+  discretisation and the joint degrees of freedom that exist;
+- :class:`HubSpec` -- the six hub springs (rotating with the rotor) and the
+  shaft offset;
+- :class:`RotorSpec` -- blade count, blade, hub.
+
+All of them are immutable, refuse invalid values with :class:`SpecError`
+naming the field and the value, and round-trip through TOML
+(:func:`load_toml`, :func:`dump_toml`).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+__all__ = [
+    "DOF_KINDS",
+    "HUB_DOFS",
+    "BeamSection",
+    "BladeSpec",
+    "HubSpec",
+    "RotorSpec",
+    "SpecError",
+    "dump_toml",
+    "load_toml",
+    "rotor_from_dict",
+    "rotor_to_dict",
+]
+
+#: Joint degrees of freedom a blade joint can have, in the order they are
+#: chained inside one joint (outboard of the previous body).
+DOF_KINDS: tuple[str, ...] = ("axial", "torsion", "flap", "lag")
+#: Hub spring degrees of freedom: translations along and rotations about the
+#: rotating hub axes x, y, z.
+HUB_DOFS: tuple[str, ...] = ("x", "y", "z", "rx", "ry", "rz")
+#: Discretisation schemes of a blade into rigid bodies.
+SCHEMES: tuple[str, ...] = ("hencky", "uniform")
+
+
+class SpecError(ValueError):
+    """An invalid value in a rotor description; the message names the field."""
+
+
+def _check_positive(name: str, value: Any, *, allow_zero: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise SpecError(f"{name} must be a number, got {value!r}")
+    v = float(value)
+    if math.isnan(v) or math.isinf(v):
+        raise SpecError(f"{name} must be finite, got {value!r}")
+    if v < 0 or (v == 0 and not allow_zero):
+        need = "non-negative" if allow_zero else "positive"
+        raise SpecError(f"{name} must be {need}, got {value!r}")
+    return v
+
+
+def _check_finite(name: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise SpecError(f"{name} must be a number, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise SpecError(f"{name} must be finite, got {value!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class BeamSection:
+    """Uniform beam cross-section, principal axes aligned with the blade frame.
+
+    The blade axis is x (root to tip), flap is out of plane along z, lag is
+    in plane along y.
+
+    Parameters
+    ----------
+    ea : float
+        Axial stiffness E*A [N].
+    ei_flap : float
+        Flap bending stiffness E*I_y [N m^2] (bending in the x-z plane).
+    ei_lag : float
+        Lag bending stiffness E*I_z [N m^2] (bending in the x-y plane).
+    gj : float
+        Torsional stiffness G*J [N m^2].
+    mass_per_length : float
+        Mass per unit length mu = rho*A [kg/m].
+    rot_inertia_flap : float
+        Section rotary inertia per length for flap rotation, rho*I_y [kg m].
+    rot_inertia_lag : float
+        Section rotary inertia per length for lag rotation, rho*I_z [kg m].
+    chord : float
+        In-plane width b [m] of the box drawn for each body (geometry only).
+    thickness : float
+        Out-of-plane height h [m] of the box drawn (geometry only).
+    """
+
+    ea: float
+    ei_flap: float
+    ei_lag: float
+    gj: float
+    mass_per_length: float
+    rot_inertia_flap: float
+    rot_inertia_lag: float
+    chord: float = 0.1
+    thickness: float = 0.02
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            object.__setattr__(
+                self, f.name, _check_positive(f"section.{f.name}", getattr(self, f.name))
+            )
+
+    @classmethod
+    def rectangle(
+        cls,
+        chord: float,
+        thickness: float,
+        youngs_modulus: float,
+        shear_modulus: float,
+        density: float,
+        torsion_coefficient: float,
+    ) -> BeamSection:
+        """Solid rectangular section b x h of one isotropic material.
+
+        Parameters
+        ----------
+        chord : float
+            In-plane width b [m].
+        thickness : float
+            Out-of-plane height h [m].
+        youngs_modulus : float
+            E [N/m^2].
+        shear_modulus : float
+            G [N/m^2].
+        density : float
+            rho [kg/m^3].
+        torsion_coefficient : float
+            Prandtl coefficient eta [-]: J = eta * b * h^3 / 3.
+        """
+        b = _check_positive("section.chord", chord)
+        h = _check_positive("section.thickness", thickness)
+        e = _check_positive("section.youngs_modulus", youngs_modulus)
+        g = _check_positive("section.shear_modulus", shear_modulus)
+        rho = _check_positive("section.density", density)
+        eta = _check_positive("section.torsion_coefficient", torsion_coefficient)
+        area = b * h
+        i_flap = b * h**3 / 12.0
+        i_lag = h * b**3 / 12.0
+        return cls(
+            ea=e * area,
+            ei_flap=e * i_flap,
+            ei_lag=e * i_lag,
+            gj=g * eta * b * h**3 / 3.0,
+            mass_per_length=rho * area,
+            rot_inertia_flap=rho * i_flap,
+            rot_inertia_lag=rho * i_lag,
+            chord=b,
+            thickness=h,
+        )
+
+    @property
+    def rot_inertia_polar(self) -> float:
+        """Polar rotary inertia per length rho*(I_y + I_z) [kg m]."""
+        return self.rot_inertia_flap + self.rot_inertia_lag
+
+
+@dataclass(frozen=True)
+class BladeSpec:
+    """A straight, uniform blade discretised into a chain of rigid bodies.
+
+    Parameters
+    ----------
+    section : BeamSection
+        The blade's cross-section.
+    length : float
+        Blade length L [m], measured from the root.
+    n_bodies : int
+        Number of rigid bodies N (and of joints) per blade.
+    dofs : tuple of str
+        Joint degrees of freedom present at every joint, a subset of
+        ``("axial", "torsion", "flap", "lag")``.
+    scheme : str
+        ``"hencky"`` (default): joints at (i + 1/2) L/N, a rigid root piece of
+        L/(2N) moving with the hub and a half-length tip body -- the chain that
+        reproduces the paper's SIMPACK column. ``"uniform"``: joints at i L/N,
+        the first one at the root, N equal bodies (an articulated blade for
+        N = 1).
+    root_offset : float
+        Radial distance e [m] from the spin axis to the blade root.
+    damping_time : float
+        Stiffness-proportional joint damping beta [s]: every blade joint gets
+        damping beta * k.
+    """
+
+    section: BeamSection
+    length: float
+    n_bodies: int = 32
+    dofs: tuple[str, ...] = DOF_KINDS
+    scheme: str = "hencky"
+    root_offset: float = 0.0
+    damping_time: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.section, BeamSection):
+            raise SpecError(f"blade.section must be a BeamSection, got {self.section!r}")
+        object.__setattr__(self, "length", _check_positive("blade.length", self.length))
+        if isinstance(self.n_bodies, bool) or not isinstance(self.n_bodies, int):
+            raise SpecError(f"blade.n_bodies must be an integer, got {self.n_bodies!r}")
+        if self.n_bodies < 1:
+            raise SpecError(f"blade.n_bodies must be at least 1, got {self.n_bodies!r}")
+        dofs = tuple(self.dofs) if not isinstance(self.dofs, str) else (self.dofs,)
+        if not dofs:
+            raise SpecError("blade.dofs must name at least one DOF, got []")
+        for dof in dofs:
+            if dof not in DOF_KINDS:
+                raise SpecError(
+                    f"blade.dofs: unknown DOF {dof!r} (choose from {', '.join(DOF_KINDS)})"
+                )
+        if len(set(dofs)) != len(dofs):
+            raise SpecError(f"blade.dofs lists a DOF twice: {list(dofs)!r}")
+        # Canonical order so equal blades compare (and serialise) equal.
+        object.__setattr__(self, "dofs", tuple(k for k in DOF_KINDS if k in dofs))
+        if self.scheme not in SCHEMES:
+            raise SpecError(
+                f"blade.scheme: unknown scheme {self.scheme!r} (choose from {', '.join(SCHEMES)})"
+            )
+        object.__setattr__(
+            self, "root_offset",
+            _check_positive("blade.root_offset", self.root_offset, allow_zero=True),
+        )
+        object.__setattr__(
+            self,
+            "damping_time",
+            _check_positive("blade.damping_time", self.damping_time, allow_zero=True),
+        )
+
+    @property
+    def mass(self) -> float:
+        """Blade mass mu*L [kg]."""
+        return self.section.mass_per_length * self.length
+
+    def joint_stiffness(self, dof: str) -> float:
+        """Spring stiffness of one joint of kind ``dof`` [N/m or N m/rad]."""
+        seg = self.length / self.n_bodies
+        s = self.section
+        return {"axial": s.ea, "torsion": s.gj, "flap": s.ei_flap, "lag": s.ei_lag}[dof] / seg
+
+
+@dataclass(frozen=True)
+class HubSpec:
+    """Compliant hub node carrying all blades, with six springs rotating with the rotor.
+
+    The stiffness of each DOF is given either as a frequency ``c`` [Hz] (the
+    paper's convention: k_i = (2 pi c_i)^2 m_i with m_i the generalised mass
+    of the rigid rotor moved in DOF i alone) or directly as ``stiffness``;
+    exactly one of the two must be set. A DOF whose value is ``inf`` is
+    rigid (no joint). Order of both: x, y, z, rx, ry, rz.
+
+    Parameters
+    ----------
+    frequencies : tuple of 6 float or None
+        c_i [Hz], one per hub DOF.
+    stiffness : tuple of 6 float or None
+        k_i [N/m for translations, N m/rad for rotations].
+    shaft_offset : float
+        Height [m] of the rotor plane above the hub node (the length of the
+        rigid shaft between them).
+    mass : float
+        Mass of the hub node itself [kg], 0 in the paper's cases.
+    inertia : tuple of 3 float
+        Principal moments of inertia of the hub node [kg m^2] about x, y, z.
+    damping : tuple of 6 float
+        Viscous damping of each hub spring [N s/m or N m s/rad].
+    """
+
+    frequencies: tuple[float, ...] | None = None
+    stiffness: tuple[float, ...] | None = None
+    shaft_offset: float = 0.0
+    mass: float = 0.0
+    inertia: tuple[float, ...] = (0.0, 0.0, 0.0)
+    damping: tuple[float, ...] = (0.0,) * 6
+
+    def __post_init__(self) -> None:
+        if (self.frequencies is None) == (self.stiffness is None):
+            raise SpecError("hub: give exactly one of hub.frequencies and hub.stiffness")
+        for name in ("frequencies", "stiffness"):
+            value = getattr(self, name)
+            if value is not None:
+                object.__setattr__(self, name, self._vector(name, value, 6, allow_inf=True))
+        object.__setattr__(self, "inertia", self._vector("inertia", self.inertia, 3))
+        object.__setattr__(self, "damping", self._vector("damping", self.damping, 6))
+        object.__setattr__(
+            self, "shaft_offset", _check_finite("hub.shaft_offset", self.shaft_offset)
+        )
+        object.__setattr__(self, "mass", _check_positive("hub.mass", self.mass, allow_zero=True))
+
+    @staticmethod
+    def _vector(name: str, value: Any, n: int, *, allow_inf: bool = False) -> tuple[float, ...]:
+        try:
+            items = list(value)
+        except TypeError:
+            raise SpecError(f"hub.{name} must be a list of {n} numbers, got {value!r}") from None
+        if len(items) != n:
+            raise SpecError(f"hub.{name} must have {n} entries, got {len(items)}: {items!r}")
+        out = []
+        for i, v in enumerate(items):
+            label = f"hub.{name}[{HUB_DOFS[i] if n == 6 else 'xyz'[i]}]"
+            if allow_inf and isinstance(v, (int, float)) and v == math.inf:
+                out.append(math.inf)
+            else:
+                out.append(_check_positive(label, v, allow_zero=name != "frequencies"))
+        return tuple(out)
+
+
+@dataclass(frozen=True)
+class RotorSpec:
+    """A rotor: identical blades spaced evenly in azimuth on one hub.
+
+    Parameters
+    ----------
+    blade : BladeSpec
+        The blade; blade k sits at azimuth 2 pi k / n_blades.
+    n_blades : int
+        Number of blades (1 for a single clamped blade).
+    hub : HubSpec or None
+        Compliant hub, or None for blades clamped to the rigid shaft.
+    name : str
+        Case name, used in file names and reports.
+    """
+
+    blade: BladeSpec
+    n_blades: int = 1
+    hub: HubSpec | None = None
+    name: str = "rotor"
+    description: str = field(default="", compare=False)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.blade, BladeSpec):
+            raise SpecError(f"rotor.blade must be a BladeSpec, got {self.blade!r}")
+        if isinstance(self.n_blades, bool) or not isinstance(self.n_blades, int):
+            raise SpecError(f"rotor.n_blades must be an integer, got {self.n_blades!r}")
+        if self.n_blades < 1:
+            raise SpecError(f"rotor.n_blades must be at least 1, got {self.n_blades!r}")
+        if self.hub is not None and not isinstance(self.hub, HubSpec):
+            raise SpecError(f"rotor.hub must be a HubSpec or absent, got {self.hub!r}")
+        if not isinstance(self.name, str) or not self.name:
+            raise SpecError(f"rotor.name must be a non-empty string, got {self.name!r}")
+
+    def rigid_inertia(self) -> tuple[float, tuple[float, float, float]]:
+        """Mass [kg] and inertia diagonal [kg m^2] of the rigid rotor about the hub node.
+
+        Blades rigid, hub node mass and inertia included; the axes are the
+        rotating hub axes with blade 0 along x, the rotor plane
+        ``hub.shaft_offset`` above the node.
+        """
+        b = self.blade
+        s = b.section
+        mu = s.mass_per_length
+        r0, r1 = b.root_offset, b.root_offset + b.length
+        height = self.hub.shaft_offset if self.hub is not None else 0.0
+        m_blade = mu * b.length
+        ir2 = mu * (r1**3 - r0**3) / 3.0  # integral of mu r^2 dr
+        ixx = iyy = izz = 0.0
+        for k in range(self.n_blades):
+            psi = 2.0 * math.pi * k / self.n_blades
+            c, sn = math.cos(psi), math.sin(psi)
+            # Section rotary inertia: rho*J about the blade axis, rho*I_flap
+            # about the in-plane normal, rho*I_lag about z.
+            sec_xx = b.length * (s.rot_inertia_polar * c * c + s.rot_inertia_flap * sn * sn)
+            sec_yy = b.length * (s.rot_inertia_polar * sn * sn + s.rot_inertia_flap * c * c)
+            ixx += ir2 * sn * sn + m_blade * height**2 + sec_xx
+            iyy += ir2 * c * c + m_blade * height**2 + sec_yy
+            izz += ir2 + b.length * s.rot_inertia_lag
+        mass = self.n_blades * m_blade
+        if self.hub is not None:
+            mass += self.hub.mass
+            ixx += self.hub.inertia[0]
+            iyy += self.hub.inertia[1]
+            izz += self.hub.inertia[2]
+        return mass, (ixx, iyy, izz)
+
+    def hub_stiffness(self) -> tuple[float, ...]:
+        """Stiffness of the six hub springs [N/m, N m/rad]; ``inf`` = rigid DOF.
+
+        From ``hub.frequencies`` c_i by k_i = (2 pi c_i)^2 m_i, where m_i is
+        the generalised mass of the rigid rotor moved in DOF i alone
+        (:meth:`rigid_inertia`); otherwise ``hub.stiffness`` as given.
+        """
+        if self.hub is None:
+            return (math.inf,) * 6
+        if self.hub.stiffness is not None:
+            return self.hub.stiffness
+        mass, inertia = self.rigid_inertia()
+        gen = (mass, mass, mass, *inertia)
+        return tuple(
+            math.inf if c == math.inf else (2.0 * math.pi * c) ** 2 * m
+            for c, m in zip(self.hub.frequencies, gen, strict=True)
+        )
+
+    def with_bodies(self, n_bodies: int) -> RotorSpec:
+        """The same rotor with ``n_bodies`` rigid bodies per blade."""
+        return replace(self, blade=replace(self.blade, n_bodies=n_bodies))
+
+    def with_dofs(self, dofs: tuple[str, ...]) -> RotorSpec:
+        """The same rotor with only the given blade joint DOFs."""
+        return replace(self, blade=replace(self.blade, dofs=tuple(dofs)))
+
+
+# --------------------------------------------------------------------- TOML io
+
+
+def rotor_to_dict(rotor: RotorSpec) -> dict[str, Any]:
+    """Plain-dict form of a rotor (the TOML layout)."""
+    s = rotor.blade.section
+    out: dict[str, Any] = {
+        "name": rotor.name,
+        "description": rotor.description,
+        "n_blades": rotor.n_blades,
+        "blade": {
+            "length": rotor.blade.length,
+            "n_bodies": rotor.blade.n_bodies,
+            "dofs": list(rotor.blade.dofs),
+            "scheme": rotor.blade.scheme,
+            "root_offset": rotor.blade.root_offset,
+            "damping_time": rotor.blade.damping_time,
+            "section": {f.name: getattr(s, f.name) for f in fields(s)},
+        },
+    }
+    if rotor.hub is not None:
+        h = rotor.hub
+        hub: dict[str, Any] = {
+            "shaft_offset": h.shaft_offset,
+            "mass": h.mass,
+            "inertia": list(h.inertia),
+            "damping": list(h.damping),
+        }
+        if h.frequencies is not None:
+            hub["frequencies"] = list(h.frequencies)
+        if h.stiffness is not None:
+            hub["stiffness"] = list(h.stiffness)
+        out["hub"] = hub
+    return out
+
+
+_SECTION_RECT_KEYS = {
+    "chord",
+    "thickness",
+    "youngs_modulus",
+    "shear_modulus",
+    "density",
+    "torsion_coefficient",
+}
+
+
+def _section_from_dict(d: dict[str, Any]) -> BeamSection:
+    if not isinstance(d, dict):
+        raise SpecError(f"blade.section must be a table, got {d!r}")
+    keys = set(d)
+    if "youngs_modulus" in keys:
+        extra = keys - _SECTION_RECT_KEYS - {"poisson"}
+        if extra:
+            raise SpecError(f"blade.section: unknown keys for a rectangle: {sorted(extra)}")
+        missing = _SECTION_RECT_KEYS - keys
+        if missing:
+            raise SpecError(f"blade.section: missing keys for a rectangle: {sorted(missing)}")
+        return BeamSection.rectangle(**{k: d[k] for k in _SECTION_RECT_KEYS})
+    known = {f.name for f in fields(BeamSection)}
+    extra = keys - known
+    if extra:
+        raise SpecError(f"blade.section: unknown keys {sorted(extra)}")
+    try:
+        return BeamSection(**d)
+    except TypeError as exc:
+        raise SpecError(f"blade.section: {exc}") from None
+
+
+def rotor_from_dict(d: dict[str, Any]) -> RotorSpec:
+    """Build a :class:`RotorSpec` from its plain-dict (TOML) form."""
+    if not isinstance(d, dict):
+        raise SpecError(f"rotor description must be a table, got {d!r}")
+    extra = set(d) - {"name", "description", "n_blades", "blade", "hub"}
+    if extra:
+        raise SpecError(f"rotor: unknown keys {sorted(extra)}")
+    if "blade" not in d:
+        raise SpecError("rotor: missing [blade] table")
+    bd = dict(d["blade"])
+    if "section" not in bd:
+        raise SpecError("blade: missing [blade.section] table")
+    section = _section_from_dict(bd.pop("section"))
+    blade_keys = {f.name for f in fields(BladeSpec)} - {"section"}
+    extra = set(bd) - blade_keys
+    if extra:
+        raise SpecError(f"blade: unknown keys {sorted(extra)}")
+    if "length" not in bd:
+        raise SpecError("blade.length is missing")
+    if "dofs" in bd:
+        bd["dofs"] = tuple(bd["dofs"]) if not isinstance(bd["dofs"], str) else (bd["dofs"],)
+    blade = BladeSpec(section=section, **bd)
+    hub = None
+    if "hub" in d:
+        hd = dict(d["hub"])
+        extra = set(hd) - {f.name for f in fields(HubSpec)}
+        if extra:
+            raise SpecError(f"hub: unknown keys {sorted(extra)}")
+        for k in ("frequencies", "stiffness", "inertia", "damping"):
+            if k in hd:
+                hd[k] = tuple(hd[k]) if isinstance(hd[k], list) else hd[k]
+        hub = HubSpec(**hd)
+    kwargs = {k: d[k] for k in ("name", "description", "n_blades") if k in d}
+    return RotorSpec(blade=blade, hub=hub, **kwargs)
+
+
+def _toml_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return repr(v)
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    raise TypeError(f"cannot write {v!r} to TOML")
+
+
+def _toml_table(prefix: str, d: dict[str, Any], lines: list[str]) -> None:
+    subtables = {k: v for k, v in d.items() if isinstance(v, dict)}
+    if prefix:
+        lines.append(f"\n[{prefix}]")
+    for k, v in d.items():
+        if not isinstance(v, dict):
+            lines.append(f"{k} = {_toml_value(v)}")
+    for k, v in subtables.items():
+        _toml_table(f"{prefix}.{k}" if prefix else k, v, lines)
+
+
+def dumps_toml(rotor: RotorSpec) -> str:
+    """The rotor as TOML text (deterministic; floats written exactly)."""
+    lines: list[str] = []
+    _toml_table("", rotor_to_dict(rotor), lines)
+    return "\n".join(lines).lstrip("\n") + "\n"
+
+
+def dump_toml(rotor: RotorSpec, path: str | Path) -> None:
+    """Write the rotor to a TOML file (atomically: no half-written file)."""
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(dumps_toml(rotor))
+    tmp.replace(path)
+
+
+def loads_toml(text: str, *, source: str = "<string>") -> RotorSpec:
+    """Parse a rotor from TOML text."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise SpecError(f"{source}: not valid TOML: {exc}") from None
+    try:
+        return rotor_from_dict(data)
+    except SpecError as exc:
+        raise SpecError(f"{source}: {exc}") from None
+
+
+def load_toml(path: str | Path) -> RotorSpec:
+    """Read a rotor from a TOML file; errors name the file and the field."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise SpecError(f"cannot read rotor file {str(path)!r}: {exc.strerror}") from None
+    return loads_toml(text, source=str(path))

@@ -1,0 +1,76 @@
+"""CLI: tables, JSON, and one-line errors with non-zero exit."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from rotorsim.cli import main
+from rotorsim.reference.tables import read_table
+
+
+def test_modes_json(capsys):
+    assert main(["modes", "princeton-blade", "--speed", "0", "--bodies", "8", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["case"] == "princeton-blade" and out["bodies"] == 8 and out["speed_hz"] == 0
+    m = out["modes"]
+    assert len(m) == 20
+    assert [x["frequency_hz"] for x in m] == sorted(x["frequency_hz"] for x in m)
+    first = m[0]
+    assert set(first) == {"frequency_hz", "growth_rate_per_s", "damping_ratio", "family",
+                          "order", "nodal_diameter", "shares"}
+    assert first["family"] == "flap" and first["order"] == 1 and first["nodal_diameter"] is None
+    # 8 bodies: the chain's error grows as 1/N^2, 16x the 32-body 0.03 %.
+    assert first["frequency_hz"] == pytest.approx(read_table("table7_blade_n0")[0].gyrblad_hz,
+                                                  rel=6e-3, abs=0)
+
+
+def test_modes_table(capsys):
+    assert main(["modes", "princeton-blade", "--speed", "6", "--modes", "4"]) == 0
+    out = capsys.readouterr().out
+    assert "lag" in out and "3.4196" in out
+    assert len(out.strip().splitlines()) == 2 + 1 + 4
+
+
+def test_build_writes_loadable_file(tmp_path, capsys):
+    import mujoco
+
+    path = tmp_path / "blade.xml"
+    assert main(["build", "princeton-blade", "-o", str(path), "--bodies", "4"]) == 0
+    model = mujoco.MjModel.from_xml_path(str(path))
+    assert model.nv == 1 + 4 * 4
+    assert not list(tmp_path.glob("*.tmp"))
+
+
+@pytest.mark.parametrize(
+    ("argv", "needle"),
+    [
+        (["modes", "nope", "--speed", "1"], "unknown case 'nope'"),
+        (["modes", "princeton-blade", "--speed", "nan"], "--speed must be finite"),
+        (["modes", "princeton-blade", "--speed", "1", "--bodies", "0"],
+         "--bodies must be at least 1"),
+        (["modes", "princeton-blade", "--speed", "-2"], "--speed must be non-negative"),
+        (["modes", "princeton-blade", "--speed", "1", "--dofs", "flap,pitch"], "'pitch'"),
+    ],
+)
+def test_bad_input_one_line_error(argv, needle, capsys):
+    assert _run(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert needle in err[-1]
+
+
+def test_bad_toml_file(tmp_path, capsys):
+    bad = tmp_path / "neg.toml"
+    bad.write_text('name = "x"\n[blade]\nlength = -1.0\n[blade.section]\nea = 1.0\n')
+    assert main(["modes", str(bad), "--speed", "1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "neg.toml" in err and "blade" in err
+
+
+def _run(argv):
+    """Exit status of the CLI, whether it returns or argparse exits."""
+    try:
+        return main(argv)
+    except SystemExit as exc:
+        return exc.code

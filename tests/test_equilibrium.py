@@ -1,0 +1,52 @@
+"""Spun-up equilibrium: Newton's answer equals a slow, damped spin-up's end state."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+import pytest
+
+from rotorsim import EquilibriumError, build_model, equilibrium
+from rotorsim.examples import princeton_blade
+
+
+def test_newton_converges_and_stretches_the_blade(blade_model):
+    eq = equilibrium(blade_model, 6.0)
+    assert eq.residual < 1e-8
+    assert 1 <= eq.iterations <= 6
+    axial = [i for i in range(blade_model.njnt) if blade_model.joint(i).name.endswith("/axial")]
+    stretch = sum(eq.qpos[blade_model.jnt_qposadr[j]] for j in axial)
+    # Tip stretch of a uniform bar: mu Omega^2 L^3 / (3 EA).
+    mu, ea, omega, length = 27.96, 71.73e9 * 0.01, 2 * np.pi * 6.0, 8.0
+    np.testing.assert_allclose(stretch, mu * omega**2 * length**3 / (3 * ea), rtol=2e-3, atol=0)
+
+
+def test_zero_speed_is_the_reference_configuration(blade_model):
+    eq = equilibrium(blade_model, 0.0)
+    assert eq.iterations == 0
+    np.testing.assert_array_equal(eq.qpos, blade_model.qpos0)
+
+
+def test_spin_up_ends_in_the_newton_equilibrium():
+    rotor = princeton_blade(n_bodies=4, dofs=("axial", "lag"))
+    blade = dataclasses.replace(rotor.blade, damping_time=2e-2)
+    model = build_model(dataclasses.replace(rotor, blade=blade))
+    speed = 3.0
+    eq = equilibrium(model, speed)
+    data = mujoco.MjData(model)
+    omega = 2 * np.pi * speed
+    steps = int(round(8.0 / model.opt.timestep))
+    ramp = int(round(2.0 / model.opt.timestep))
+    for i in range(steps):
+        data.ctrl[0] = omega * min(1.0, i / ramp)  # slow governor ramp
+        mujoco.mj_step(model, data)
+    np.testing.assert_allclose(data.qvel[0], omega, rtol=1e-6, atol=0)
+    np.testing.assert_allclose(data.qpos[1:], eq.qpos[1:], rtol=1e-3, atol=1e-8)
+    np.testing.assert_allclose(data.qvel[1:], 0.0, rtol=0, atol=1e-5)
+
+
+def test_non_convergence_is_an_error(blade_model):
+    with pytest.raises(EquilibriumError, match="did not converge"):
+        equilibrium(blade_model, 6.0, max_iter=1, tol=1e-14)
