@@ -105,10 +105,85 @@ def cmd_modes(args: argparse.Namespace) -> int:
         out.update({"modes": result.to_dict()["modes"]})
         print(json.dumps(out, indent=1))
     else:
-        print(f"{rotor.name}: {rotor.n_blades} blade(s) x {rotor.blade.n_bodies} bodies, "
+        disc = f"{args.elements} elements" if args.method == "fe" else \
+            f"{rotor.blade.n_bodies} bodies"
+        print(f"{rotor.name}: {rotor.n_blades} blade(s) x {disc}, "
               f"n = {args.speed:g} Hz, method {args.method}"
               + (f" ({args.linearisation})" if args.method == "mbs" else ""))
         print(result.table())
+    return 0
+
+
+def _range(text: str, name: str) -> tuple[float, ...]:
+    parts = text.split(":")
+    try:
+        values = tuple(float(p) for p in parts)
+    except ValueError:
+        raise CliError(f"{name} must be numbers separated by ':', got {text!r}") from None
+    if not all(math.isfinite(v) for v in values):
+        raise CliError(f"{name} must be finite, got {text!r}")
+    return values
+
+
+def cmd_fan(args: argparse.Namespace) -> int:
+    from rotorsim.analysis.fan import fan
+    from rotorsim.analysis.sweep import speed_grid
+
+    rotor = _rotor(args)
+    parts = _range(args.speeds, "--speeds")
+    if len(parts) != 3:
+        raise CliError(f"--speeds must be START:STOP:STEP, got {args.speeds!r}")
+    speeds = speed_grid(*parts)
+    result = fan(rotor, speeds, n_modes=args.modes, workers=args.workers,
+                 progress=not args.quiet)
+    if args.json:
+        _write_atomic(Path(args.json), json.dumps(result.to_dict(), indent=1))
+    if args.plot:
+        fig, _ = result.plot(fmax=args.fmax)
+        Path(args.plot).parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(args.plot, dpi=150, bbox_inches="tight")
+    n_amb = sum(int(b.ambiguous.any()) for b in result.branches)
+    print(f"{rotor.name}: {len(result.branches)} branches over {len(result.speeds_hz)} speeds "
+          f"({len(result.speeds_hz) - len(speeds)} added by refinement), "
+          f"{n_amb} with ambiguous steps")
+    for b in result.branches:
+        g = float(b.growth_rate_per_s.max())
+        flag = "  UNSTABLE" if g > 1e-4 else ""
+        amb = f"  ambiguous at {int(b.ambiguous.sum())} speed(s)" if b.ambiguous.any() else ""
+        print(f"  {b.name:<30} {b.frequency_hz[0]:9.4f} -> {b.frequency_hz[-1]:9.4f} Hz"
+              f"  max growth {g:+.3e} 1/s{flag}{amb}")
+    return 0
+
+
+def cmd_stability(args: argparse.Namespace) -> int:
+    from rotorsim.analysis.stability import stability
+    from rotorsim.analysis.sweep import progress_bar
+    from rotorsim.build import build_model
+
+    rotor = _rotor(args)
+    parts = _range(args.range, "--range")
+    if len(parts) != 2:
+        raise CliError(f"--range must be A:B, got {args.range!r}")
+    bar = None if args.quiet or args.json else progress_bar(1, "scan")
+
+    def progress(done: int, total: int) -> None:
+        if bar is not None:
+            progress_bar(total, "scan")(done)
+
+    result = stability(build_model(rotor), (parts[0], parts[1]), case=rotor.name,
+                       step_hz=args.step, n_modes=args.modes, progress=progress)
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=1))
+        return 0
+    def fmt(v: float | None, unit: str) -> str:
+        return "none in range" if v is None else f"{v:.3f} {unit}"
+
+    print(f"{rotor.name}: speeds {parts[0]:g}-{parts[1]:g} Hz")
+    print(f"  onset of instability   {fmt(result.onset_hz, 'Hz')}")
+    print(f"  end of unstable band   {fmt(result.band_end_hz, 'Hz')}")
+    peak = result.peak_growth_rate_per_s
+    print(f"  peak growth rate       {fmt(peak, '1/s')}"
+          + ("" if peak is None else f" at {result.peak_speed_hz:.3f} Hz"))
     return 0
 
 
@@ -146,6 +221,32 @@ def build_parser() -> argparse.ArgumentParser:
                    help="MuJoCo FD path for --method mbs (default transition)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=cmd_modes)
+
+    p = sub.add_parser("fan", help="fan (Campbell) diagram with mode tracking")
+    p.add_argument("case", metavar="CASE")
+    p.add_argument("--speeds", required=True, metavar="START:STOP:STEP", help="rotor speeds [Hz]")
+    p.add_argument("--modes", type=_positive_int("--modes"), default=20,
+                   help="branches to track (default 20)")
+    p.add_argument("--bodies", type=_positive_int("--bodies"), help="rigid bodies per blade")
+    p.add_argument("--dofs", help="comma-separated blade DOFs, e.g. flap,lag")
+    p.add_argument("--json", metavar="FILE", help="write the branches as JSON")
+    p.add_argument("--plot", metavar="FILE.png", help="write the fan diagram")
+    p.add_argument("--fmax", type=_float("--fmax"), help="upper frequency of the plot [Hz]")
+    p.add_argument("--workers", type=_positive_int("--workers"), help="processes (default: cores)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_fan)
+
+    p = sub.add_parser("stability", help="onset and end of the unstable speed band")
+    p.add_argument("case", metavar="CASE")
+    p.add_argument("--range", default="0:6", metavar="A:B", help="speeds [Hz] (default 0:6)")
+    p.add_argument("--step", type=_float("--step"), default=0.1, help="scan step [Hz]")
+    p.add_argument("--modes", type=_positive_int("--modes"), default=20,
+                   help="lowest modes examined (default 20)")
+    p.add_argument("--bodies", type=_positive_int("--bodies"), help="rigid bodies per blade")
+    p.add_argument("--dofs", help="comma-separated blade DOFs, e.g. flap,lag")
+    p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_stability)
 
     for extra in _EXTRA_COMMANDS:
         extra(sub)

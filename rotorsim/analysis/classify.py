@@ -50,12 +50,17 @@ class ModeLabel:
         K, None for a single blade.
     shares : dict
         Strain-energy share [-] per DOF kind (sums to 1).
+    whirl : str or None
+        For 0 < K < N/2: ``"progressive"`` when the blade-to-blade wave
+        travels with the rotation (in the rotating frame), ``"regressive"``
+        when against it; None for standing waves, K = 0, K = N/2, one blade.
     """
 
     family: str
     order: int
     nodal_diameter: int | None
     shares: dict[str, float]
+    whirl: str | None = None
 
 
 def nodal_diameter(blade_vectors: np.ndarray, weights: np.ndarray) -> int:
@@ -77,6 +82,33 @@ def nodal_diameter(blade_vectors: np.ndarray, weights: np.ndarray) -> int:
     for k in range(n):
         folded[min(k, n - k)] += power[k]
     return int(np.argmax(folded))
+
+
+def whirl(blade_vectors: np.ndarray, weights: np.ndarray, k: int,
+          min_ratio: float = 2.0) -> str | None:
+    """Travel direction of a nodal-diameter-``k`` mode with time factor exp(+i w t).
+
+    The blade participations q_j (see :func:`nodal_diameter`) of a wave
+    exp(i (w t - k psi_j)) travelling with the rotation (+psi) carry DFT power
+    at index N - k; one travelling against it at index k. The mode is a
+    standing wave (None) unless one side has ``min_ratio`` times the other's
+    power.
+    """
+    n = blade_vectors.shape[0]
+    if k <= 0 or 2 * k >= n:
+        return None
+    norms = np.einsum("kd,d,kd->k", blade_vectors.conj(), weights, blade_vectors).real
+    ref = blade_vectors[int(np.argmax(norms))]
+    # Phase-free participations: project on the reference blade, then the
+    # reference's own phase is removed by the same factor for every blade.
+    q = blade_vectors @ (weights * ref.conj())
+    power = np.abs(np.fft.fft(q)) ** 2
+    back, fwd = power[k], power[n - k]
+    if fwd > min_ratio * back:
+        return "progressive"
+    if back > min_ratio * fwd:
+        return "regressive"
+    return None
 
 
 def pair_multiplicity(k: int | None, n_blades: int) -> int:
@@ -123,8 +155,12 @@ def label_modes(
         kd = None
         if n_blades > 1 and blade_vectors is not None and weights is not None:
             kd = nodal_diameter(blade_vectors[i], weights)
+        wh = None
+        if kd is not None and blade_vectors is not None and weights is not None:
+            wh = whirl(blade_vectors[i], weights, kd)
         rank = counts.get((family, kd), 0)
         counts[(family, kd)] = rank + 1
         order = rank // pair_multiplicity(kd, n_blades) + 1
-        labels.append(ModeLabel(family=family, order=order, nodal_diameter=kd, shares=sh))
+        labels.append(ModeLabel(family=family, order=order, nodal_diameter=kd, shares=sh,
+                                whirl=wh))
     return labels

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import mujoco
 import numpy as np
+import scipy.linalg
 
 from rotorsim.build import fingerprint
 from rotorsim.build.names import DRIVE_JOINT
@@ -90,6 +91,7 @@ def equilibrium(
     tol: float = 1e-8,
     max_iter: int = 25,
     qpos_guess: np.ndarray | None = None,
+    accel_jacobian: np.ndarray | None = None,
 ) -> Equilibrium:
     """Solve for the equilibrium at rotor speed ``speed_hz``.
 
@@ -106,6 +108,11 @@ def equilibrium(
         Newton iterations allowed before :class:`EquilibriumError`.
     qpos_guess : numpy.ndarray, optional
         Starting joint positions (e.g. the equilibrium at a nearby speed).
+    accel_jacobian : numpy.ndarray, optional
+        d(qacc)/dq of the non-drive DOFs at a nearby state (e.g. from the
+        previous speed's :class:`~rotorsim.analysis.linearise.LinearSystem`);
+        used for chord steps, which saves the finite-difference Jacobian in
+        speed sweeps. Falls back to Newton when it stops contracting.
 
     Returns
     -------
@@ -131,6 +138,16 @@ def equilibrium(
     jac = None
     residual = _accel_residual(model, data, keep)
     it = 0
+    if accel_jacobian is not None:
+        # Chord steps on the accelerations with a nearby Jacobian.
+        lu = scipy.linalg.lu_factor(accel_jacobian)
+        while residual > tol and it < 8:
+            data.qpos[keep] -= scipy.linalg.lu_solve(lu, data.qacc[keep])
+            it += 1
+            new = _accel_residual(model, data, keep)
+            if not new < 0.5 * residual:
+                break
+            residual = new
     while residual > tol:
         if it >= max_iter:
             raise EquilibriumError(

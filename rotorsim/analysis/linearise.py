@@ -83,6 +83,10 @@ class LinearSystem:
         """Number of retained DOFs."""
         return len(self.dof_names)
 
+    def accel_jacobian(self) -> np.ndarray:
+        """d(qacc)/dq [1/s^2] of the retained DOFs (for warm-started equilibria)."""
+        return self.state_matrix()[self.n_dof:, : self.n_dof]
+
     def state_matrix(self) -> np.ndarray:
         """Continuous first-order matrix dx/dt = S x in the state (q, v).
 

@@ -235,4 +235,5 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact") -> 
         n_blades=max(n_blades, 1),
         fingerprint=lin.fingerprint,
         dt=lin.dt,
+        extra={"weights": k},
     )

@@ -123,7 +123,8 @@ def _blade_spec(blade: BladeSpec) -> mujoco.MjSpec:
         # inertia (without it Table 8's hub-lag rows are 0.5 % off).
         root = parent.add_body(name="root")
         m, inertia = _segment_inertia(blade, root_len)
-        root.mass, root.ipos, root.inertia, root.explicitinertial = m, [root_len / 2, 0, 0], inertia, True
+        root.mass, root.ipos, root.inertia = m, [root_len / 2, 0, 0], inertia
+        root.explicitinertial = True
         _add_box(root, blade, 0.0, root_len, name="root", rgba=(0.5, 0.5, 0.5, 1))
         parent = root
     x_prev = 0.0
@@ -135,9 +136,11 @@ def _blade_spec(blade: BladeSpec) -> mujoco.MjSpec:
         for dof in blade.dofs:
             jtype, axis = _JOINT_AXES[dof]
             k = blade.joint_stiffness(dof)
-            joint = body.add_joint(name=names.segment_joint(i, dof, width), type=jtype, axis=list(axis))
+            joint = body.add_joint(name=names.segment_joint(i, dof, width), type=jtype,
+                                   axis=list(axis))
             _set_spring(joint, k, blade.damping_time * k)
-        _add_box(body, blade, 0.0, length, rgba=(0.3, 0.5, 0.8, 1) if i % 2 else (0.85, 0.6, 0.2, 1))
+        rgba = (0.3, 0.5, 0.8, 1) if i % 2 else (0.85, 0.6, 0.2, 1)
+        _add_box(body, blade, 0.0, length, rgba=rgba)
         if i == len(bodies) - 1:
             body.add_site(name="tip", pos=[length, 0.0, 0.0], size=[0.01, 0, 0])
         parent, x_prev = body, x
@@ -248,8 +251,8 @@ def fingerprint(model: mujoco.MjModel) -> str:
     """Short SHA-256 of everything that defines a compiled model's dynamics."""
     h = hashlib.sha256()
     for name in ("qpos0", "body_mass", "body_inertia", "body_pos", "body_quat", "body_ipos",
-                 "body_iquat", "jnt_stiffness", "jnt_stiffnesspoly", "jnt_axis", "jnt_pos", "dof_armature",
-                 "dof_damping", "jnt_type", "body_parentid"):
+                 "body_iquat", "jnt_stiffness", "jnt_stiffnesspoly", "jnt_axis", "jnt_pos",
+                 "dof_armature", "dof_damping", "jnt_type", "body_parentid"):
         h.update(np.ascontiguousarray(getattr(model, name)).tobytes())
     h.update(np.array([model.opt.timestep, model.opt.integrator]).tobytes())
     return h.hexdigest()[:16]

@@ -1,0 +1,49 @@
+"""Fan diagrams of a rotor: sweep, track, refine."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from rotorsim.analysis.sweep import sweep
+from rotorsim.analysis.track import FanDiagram, track
+from rotorsim.build import to_xml
+from rotorsim.spec import RotorSpec
+
+__all__ = ["fan"]
+
+
+def fan(
+    rotor: RotorSpec,
+    speeds_hz: Sequence[float],
+    *,
+    n_modes: int = 20,
+    workers: int | None = None,
+    progress: bool = False,
+    max_refine: int = 3,
+) -> FanDiagram:
+    """Fan diagram of the lowest ``n_modes`` branches over ``speeds_hz``.
+
+    Parameters
+    ----------
+    rotor : RotorSpec
+        The rotor.
+    speeds_hz : sequence of float
+        Rotor speeds [Hz].
+    n_modes : int
+        Branches to track (a margin of extra modes is solved for).
+    workers : int, optional
+        Processes for the sweep (default: available cores).
+    progress : bool
+        Progress bar on stderr.
+    max_refine : int
+        Times the speed step may be halved where tracking is ambiguous.
+    """
+    xml = to_xml(rotor)
+    solved = n_modes + max(4, n_modes // 4)
+    results = sweep(xml, speeds_hz, n_modes=solved, workers=workers, progress=progress)
+
+    def solve(speeds: list[float]) -> list:
+        return sweep(xml, speeds, n_modes=solved, workers=1)
+
+    return track(rotor.name, speeds_hz, results, n_branches=n_modes, solve=solve,
+                 max_refine=max_refine)
