@@ -253,8 +253,14 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-# Later subsystems (fan, stability, simulate, replay, validate) register here.
-_EXTRA_COMMANDS: list[Callable[[Any], None]] = []
+def _sim_commands(sub: Any) -> None:
+    from rotorsim.sim.cli import register
+
+    register(sub)
+
+
+# Subsystems with their own argument sets register their subcommands here.
+_EXTRA_COMMANDS: list[Callable[[Any], None]] = [_sim_commands]
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,196 @@
+"""CLI subcommands ``simulate``, ``replay`` and ``info`` (wired in by :mod:`rotorsim.cli`).
+
+Errors are raised as ``ValueError`` / ``SpecError`` with one clear line;
+``rotorsim.cli.main`` prints them and exits with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+__all__ = ["register"]
+
+
+def _number(name: str, *, positive: bool = False) -> Callable[[str], float]:
+    def parse(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
+        if not math.isfinite(v) or v < 0 or (positive and v == 0):
+            need = "positive" if positive else "non-negative"
+            raise argparse.ArgumentTypeError(f"{name} must be a finite {need} number, "
+                                             f"got {text!r}")
+        return v
+
+    return parse
+
+
+def _count(name: str) -> Callable[[str], int]:
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
+        if v < 1:
+            raise argparse.ArgumentTypeError(f"{name} must be at least 1, got {text!r}")
+        return v
+
+    return parse
+
+
+def _window(text: str) -> tuple[float, float]:
+    try:
+        t0, t1 = (float(p) for p in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--window must be T0,T1 in seconds, got {text!r}") \
+            from None
+    if not (math.isfinite(t0) and math.isfinite(t1) and t1 > t0):
+        raise argparse.ArgumentTypeError(f"--window needs finite T0 < T1, got {text!r}")
+    return t0, t1
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    """Run :func:`rotorsim.sim.simulate` and print a summary."""
+    from rotorsim.cases import load_case
+    from rotorsim.sim.simulate import simulate
+
+    rotor = load_case(args.case)
+    if args.bodies:
+        rotor = rotor.with_bodies(args.bodies)
+    if args.dofs:
+        rotor = rotor.with_dofs(tuple(d.strip() for d in args.dofs.split(",") if d.strip()))
+    out = Path(args.out) if args.out else Path("logs") / f"{rotor.name}-{args.speed:g}hz.mcap"
+    res = simulate(rotor, args.speed, args.duration, spinup_s=args.spinup, hold_s=args.hold,
+                   perturb=args.perturb, dt=args.dt, integrator=args.integrator,
+                   log_every=args.log_every, max_hub_m=args.max_hub,
+                   max_angle_rad=args.max_angle, out=out, progress=not args.quiet)
+    summary = {"status": res.status, "reason": res.reason, "log": str(out), "steps": res.steps,
+               "dt_s": res.dt, "integrator": res.integrator, "samples": int(res.time.size),
+               "end_time_s": float(res.time[-1]), "wall_s": res.wall_s,
+               "sim_s_per_wall_s": res.sim_per_wall}
+    if args.json:
+        print(json.dumps(summary, indent=1))
+    else:
+        print(f"{rotor.name} at {args.speed:g} Hz: {res.status}"
+              + (f" ({res.reason})" if res.reason else "")
+              + f"; {res.steps} steps of {res.dt:.4g} s ({res.integrator}), "
+                f"{res.sim_per_wall:.3g} sim-s/s; log {out}")
+    return 130 if res.status == "interrupted" else 0
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    """Replay a log: growth fit, optional plot and video."""
+    from rotorsim.sim.replay import replay
+
+    res = replay(args.log, window=args.window, bin_s=args.bin)
+    if args.plot:
+        fig, _ = res.plot()
+        Path(args.plot).parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(args.plot, dpi=120, bbox_inches="tight")
+    if args.video:
+        res.video(args.video, fps=args.fps, speed=args.video_speed)
+    if args.json:
+        print(json.dumps(res.to_dict(), indent=1))
+    else:
+        rate = res.growth_rate_per_s
+        t0, t1 = res.fit_window_s
+        print(f"{res.path}: {res.rotor.name} at {res.speed_hz:g} Hz, status {res.status}"
+              + (" (truncated)" if res.truncated else "")
+              + f", {res.time.size} samples over {res.duration_s:.4g} s")
+        print(f"growth rate {rate:.5g} 1/s fitted over {t0:.4g} .. {t1:.4g} s "
+              f"(rms log residual {res.fit.rms_log_residual:.3g})")
+        for name in ("plot", "video"):
+            if getattr(args, name):
+                print(f"wrote {getattr(args, name)}")
+    return 0
+
+
+def cmd_info(args: argparse.Namespace) -> int:
+    """Print a log's channels, message counts, time span and metadata."""
+    from rotorsim.sim.log import log_info
+
+    info = log_info(args.log)
+    if args.json:
+        print(json.dumps(info, indent=1))
+        return 0
+    span = info["time_span_s"]
+    print(f"{info['path']}: {info['chunks']} chunks"
+          + (", TRUNCATED (no footer)" if info["truncated"] else "")
+          + (f", {span[0]:.6g} .. {span[1]:.6g} s" if span else ", no messages"))
+    print(f"{'topic':<26} {'schema':<26} {'messages':>9}")
+    for topic, c in info["channels"].items():
+        print(f"{topic:<26} {c['schema']:<26} {c['messages']:>9}")
+    for name, size in info["attachments"].items():
+        print(f"attachment {name}: {size} bytes")
+    for name, md in info["metadata"].items():
+        print(f"[{name}]")
+        for k, v in md.items():
+            print(f"  {k} = {v}")
+    return 0
+
+
+def register(sub: Any) -> None:
+    """Add ``simulate``, ``replay`` and ``info`` to an argparse subparsers object."""
+    p = sub.add_parser("simulate", help="spin up, perturb and simulate; log to MCAP")
+    p.add_argument("case", metavar="CASE")
+    p.add_argument("--speed", type=_number("--speed"), required=True, metavar="HZ",
+                   help="rotor speed n [Hz]")
+    p.add_argument("--duration", type=_number("--duration", positive=True), required=True,
+                   metavar="S", help="total simulated time from t = 0 [s]")
+    p.add_argument("--spinup", type=_number("--spinup"), default=5.0, metavar="S",
+                   help="spin-up ramp of the drive target [s] (default 5)")
+    p.add_argument("--hold", type=_number("--hold"), default=0.5, metavar="S",
+                   help="hold at speed before the perturbation [s] (default 0.5)")
+    p.add_argument("--perturb", default="hub:10", metavar="P",
+                   help="none | hub:IMPULSE_Ns[:DIRECTION_deg] | lag:BLADE:RAD (default hub:10)")
+    p.add_argument("--dt", type=_number("--dt", positive=True), metavar="S",
+                   help="time step [s] (default 0.5 / omega_max, see docs/simulation.md)")
+    p.add_argument("--integrator", choices=["rk4", "euler", "implicit", "implicitfast"],
+                   default="rk4", help="MuJoCo integrator (default rk4)")
+    p.add_argument("--bodies", type=_count("--bodies"), help="rigid bodies per blade")
+    p.add_argument("--dofs", help="comma-separated blade DOFs, e.g. flap,lag")
+    p.add_argument("--log-every", type=_count("--log-every"), metavar="N",
+                   help="steps between logged samples (default: about 5 ms)")
+    p.add_argument("--max-hub", type=_number("--max-hub", positive=True), default=1.0,
+                   metavar="M", help="hub displacement bound [m] (default 1)")
+    p.add_argument("--max-angle", type=_number("--max-angle", positive=True), default=1.0,
+                   metavar="RAD", help="joint angle bound [rad] (default 1)")
+    p.add_argument("--out", metavar="FILE.mcap",
+                   help="log file (default logs/CASE-SPEEDhz.mcap)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="summary as one JSON object")
+    p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("replay", help="growth rate, plot and video of a simulation log")
+    p.add_argument("log", metavar="LOG")
+    p.add_argument("--plot", metavar="FILE.png", help="hub motion and blade lag vs time")
+    p.add_argument("--video", metavar="FILE.mp4|.gif", help="offscreen rendering of the run")
+    p.add_argument("--fps", type=_number("--fps", positive=True), default=30.0,
+                   help="video frames per second (default 30)")
+    p.add_argument("--video-speed", type=_number("--video-speed", positive=True), default=1.0,
+                   metavar="X", help="simulated seconds per video second (default 1)")
+    p.add_argument("--window", type=_window, metavar="T0,T1",
+                   help="fit window [s] (default: second half after the perturbation)")
+    p.add_argument("--bin", type=_number("--bin", positive=True), default=0.5, metavar="S",
+                   help="bin width of the envelope peaks [s] (default 0.5)")
+    p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    p.set_defaults(func=cmd_replay)
+
+    p = sub.add_parser("info", help="channels, message counts, time span, metadata of a log")
+    p.add_argument("log", metavar="LOG")
+    p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    p.set_defaults(func=cmd_info)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    from rotorsim import cli as _cli
+
+    _cli._EXTRA_COMMANDS.append(register)
+    sys.exit(_cli.main())
