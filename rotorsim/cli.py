@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import sys
@@ -136,8 +137,31 @@ def cmd_fan(args: argparse.Namespace) -> int:
     speeds = speed_grid(*parts)
     result = fan(rotor, speeds, n_modes=args.modes, workers=args.workers,
                  progress=not args.quiet)
+    resonances = ()
+    if args.resonances:
+        from rotorsim.analysis.fan import fan_resonances
+
+        resonances = fan_resonances(rotor, result)
     if args.json:
-        _write_atomic(Path(args.json), json.dumps(result.to_dict(), indent=1))
+        data = result.to_dict()
+        if args.resonances:
+            data["resonances"] = [dataclasses.asdict(r) for r in resonances]
+        _write_atomic(Path(args.json), json.dumps(data, indent=1))
+    if args.shares_plot:
+        from rotorsim.plotting.fan import plot_shares
+
+        names = [b.name for b in result.branches]
+        wanted = args.branch or ([r.branch for r in resonances] or names[:1])
+        for name in wanted:
+            if name not in names:
+                raise CliError(f"--branch {name!r}: no such branch (have: {', '.join(names)})")
+        for name in dict.fromkeys(wanted):
+            fig, _ = plot_shares(result, names.index(name))
+            target = Path(args.shares_plot)
+            if len(set(wanted)) > 1:
+                target = target.with_name(f"{target.stem}-{name.replace(' ', '_')}{target.suffix}")
+            target.parent.mkdir(parents=True, exist_ok=True)
+            fig.savefig(target, dpi=150, bbox_inches="tight")
     if args.plot:
         fig, _ = result.plot(fmax=args.fmax)
         Path(args.plot).parent.mkdir(parents=True, exist_ok=True)
@@ -152,6 +176,11 @@ def cmd_fan(args: argparse.Namespace) -> int:
         amb = f"  ambiguous at {int(b.ambiguous.sum())} speed(s)" if b.ambiguous.any() else ""
         print(f"  {b.name:<30} {b.frequency_hz[0]:9.4f} -> {b.frequency_hz[-1]:9.4f} Hz"
               f"  max growth {g:+.3e} 1/s{flag}{amb}")
+    if args.resonances:
+        print("gyroscopic resonances:" if resonances else "no gyroscopic resonance found")
+        for r in resonances:
+            print(f"  n = {r.speed_hz:7.3f} Hz  f = {r.frequency_hz:9.3f} Hz  {r.kind:<8} "
+                  f"{r.branch} with {r.partner} (peak {r.coupled_kind} share {r.share:.2f})")
     return 0
 
 
@@ -233,6 +262,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE.png", help="write the fan diagram")
     p.add_argument("--fmax", type=_float("--fmax"), help="upper frequency of the plot [Hz]")
     p.add_argument("--workers", type=_positive_int("--workers"), help="processes (default: cores)")
+    p.add_argument("--resonances", action="store_true",
+                   help="locate gyroscopic resonances (coupled-share peaks, veerings)")
+    p.add_argument("--shares-plot", metavar="FILE.png",
+                   help="plot the component shares of the resonant branches (or --branch)")
+    p.add_argument("--branch", action="append", metavar="NAME",
+                   help="branch for --shares-plot, e.g. 'torsion 1' (repeatable)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_fan)
 
@@ -261,6 +296,7 @@ def _sim_commands(sub: Any) -> None:
 
 # Subsystems with their own argument sets register their subcommands here.
 _EXTRA_COMMANDS: list[Callable[[Any], None]] = [_sim_commands]
+_EXTRA_COMMANDS.append(lambda sub: __import__("rotorsim.validate", fromlist=["_"]).register(sub))
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -27,6 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
 
 __all__ = ["FAMILY_OF_KIND", "KINDS", "ModeLabel", "label_modes", "nodal_diameter"]
 
@@ -164,3 +165,82 @@ def label_modes(
         labels.append(ModeLabel(family=family, order=order, nodal_diameter=kd, shares=sh,
                                 whirl=wh))
     return labels
+
+
+def symmetry_adapt(eigenvalues: np.ndarray, shapes: np.ndarray, blade_index: np.ndarray,
+                   weights: np.ndarray, rtol: float = 1e-6) -> np.ndarray:
+    """Rotate the basis of each degenerate cluster onto pure nodal diameters.
+
+    Exactly degenerate modes of different nodal diameter (e.g. the 0K and 2K
+    torsion of a 4-blade rotor, both equal to the clamped blade's because
+    neither loads the hub) come out of the eigensolver as arbitrary mixtures,
+    which :func:`nodal_diameter` cannot label. Inside each cluster (complex
+    eigenvalues equal to ``rtol``) the combinations that are pure in K are
+    found from the generalised eigenproblem of the K-projector's Rayleigh
+    quotient and used as the cluster's basis (one travel direction at a
+    time, so degenerate 1K pairs become a progressive and a regressive wave).
+
+    Parameters
+    ----------
+    eigenvalues : numpy.ndarray
+        (m,) complex eigenvalues, clusters adjacent.
+    shapes : numpy.ndarray
+        (m, n) complex mode shapes.
+    blade_index : numpy.ndarray
+        (n_blades, n_blade_dofs) columns of each blade's DOFs in ``shapes``.
+    weights : numpy.ndarray
+        (n,) positive weights of the energy norm.
+
+    Returns
+    -------
+    numpy.ndarray
+        The shapes with every degenerate cluster re-based (others unchanged).
+    """
+    n_blades = blade_index.shape[0]
+    out = shapes.copy()
+    if n_blades < 2:
+        return out
+    m = len(eigenvalues)
+    i = 0
+    while i < m:
+        j = i + 1
+        while j < m and abs(eigenvalues[j] - eigenvalues[i]) <= rtol * max(abs(eigenvalues[i]),
+                                                                          1e-12):
+            j += 1
+        if j - i > 1:
+            out[i:j] = _adapt_cluster(shapes[i:j], blade_index, weights)
+        i = j
+    return out
+
+
+def _adapt_cluster(basis: np.ndarray, blade_index: np.ndarray, weights: np.ndarray
+                   ) -> np.ndarray:
+    n_blades = blade_index.shape[0]
+    c = basis.shape[0]
+    bw = weights[blade_index[0]]
+    blades = basis[:, blade_index]  # (c, N, d)
+    gram = np.einsum("akd,d,bkd->ab", blades.conj(), bw, blades)
+    phase = np.exp(-2j * np.pi * np.outer(np.arange(n_blades), np.arange(n_blades)) / n_blades)
+    spectrum = np.einsum("fk,akd->afd", phase, blades)  # DFT over blades
+    picked: list[np.ndarray] = []
+    scores: list[float] = []
+    # One DFT index at a time: pure in K *and* in travel direction, so a
+    # degenerate 1K pair comes out as one progressive and one regressive wave.
+    for k in range(n_blades):
+        part = spectrum[:, [k]]
+        proj = np.einsum("afd,d,bfd->ab", part.conj(), bw, part) / n_blades
+        try:
+            vals, vecs = scipy.linalg.eigh(proj, gram)
+        except np.linalg.LinAlgError:
+            return basis
+        for val, vec in zip(vals, vecs.T, strict=True):
+            if val > 0.5:
+                picked.append(vec)
+                scores.append(float(val))
+    if len(picked) < c:
+        return basis
+    order = np.argsort(scores)[::-1][:c]
+    coef = np.array([picked[o] for o in order])  # (c, c)
+    if abs(np.linalg.det(coef)) < 1e-8:
+        return basis
+    return coef @ basis

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from rotorsim.analysis.sweep import sweep
+from rotorsim.analysis.resonance import Resonance, find_resonances
+from rotorsim.analysis.sweep import local_solver, sweep
 from rotorsim.analysis.track import FanDiagram, track
 from rotorsim.build import to_xml
 from rotorsim.spec import RotorSpec
 
-__all__ = ["fan"]
+__all__ = ["fan", "fan_resonances"]
 
 
 def fan(
@@ -41,9 +42,23 @@ def fan(
     xml = to_xml(rotor)
     solved = n_modes + max(4, n_modes // 4)
     results = sweep(xml, speeds_hz, n_modes=solved, workers=workers, progress=progress)
-
-    def solve(speeds: list[float]) -> list:
-        return sweep(xml, speeds, n_modes=solved, workers=1)
-
+    solve = local_solver(xml, solved)
     return track(rotor.name, speeds_hz, results, n_branches=n_modes, solve=solve,
                  max_refine=max_refine)
+
+
+def fan_resonances(rotor: RotorSpec, diagram: FanDiagram, *, tol_hz: float = 1e-3
+                   ) -> tuple[Resonance, ...]:
+    """Gyroscopic resonances along a rotor's fan, refined by extra solves.
+
+    Parameters
+    ----------
+    rotor : RotorSpec
+        The rotor the diagram was computed for.
+    diagram : FanDiagram
+        Its fan diagram (from :func:`fan`).
+    tol_hz : float
+        Refinement tolerance on the resonance speeds [Hz].
+    """
+    solve = local_solver(to_xml(rotor), len(diagram.modes[0]))
+    return find_resonances(diagram, solve=solve, tol_hz=tol_hz)

@@ -118,6 +118,7 @@ def linearise(
     method: str = "transition",
     eps: float = FD_EPS,
     dt: float = LINEARISE_DT,
+    centered: bool = True,
 ) -> LinearSystem:
     """Linearise the model about ``eq`` with the rotor speed prescribed.
 
@@ -130,7 +131,14 @@ def linearise(
     method : str
         ``"transition"`` (``mjd_transitionFD``) or ``"inverse"`` (``mjd_inverseFD``).
     eps : float
-        Finite-difference step [m or rad], centred differences.
+        Finite-difference step [m or rad].
+    centered : bool
+        Centred (default) or forward differences. Forward differences cost
+        half the model evaluations (2 nv + 1 instead of 4 nv + 1) and keep the
+        Princeton blade's 17 frequencies within 6e-7 of centred ones, but
+        bias the velocity Jacobian by O(eps): neutral modes then show
+        spurious growth rates up to 1.3e-4 1/s at 6 Hz, above the stability
+        threshold. Use them for frequencies only.
     dt : float
         Time step [s] of the differentiated Euler step (transition only).
 
@@ -153,7 +161,8 @@ def linearise(
         data = state_data(model, eq)
         data.qacc[:] = 0.0
         dfdq, dfdv, dfda = (np.zeros((nv, nv)) for _ in range(3))
-        mujoco.mjd_inverseFD(model, data, eps, 1, dfdq, dfdv, dfda, None, None, None, None)
+        mujoco.mjd_inverseFD(model, data, eps, int(centered), dfdq, dfdv, dfda,
+                             None, None, None, None)
         sub = np.ix_(keep, keep)
         # mjd_inverseFD returns transposed Jacobians (column = output).
         return LinearSystem(method="inverse", dt=0.0, transition=None,
@@ -173,7 +182,7 @@ def linearise(
     try:
         data = state_data(model, eq)
         a = np.zeros((2 * nv + model.na, 2 * nv + model.na))
-        mujoco.mjd_transitionFD(model, data, eps, 1, a, None, None, None)
+        mujoco.mjd_transitionFD(model, data, eps, int(centered), a, None, None, None)
     finally:
         model.opt.timestep, model.opt.integrator, model.opt.disableflags = saved
     rows = np.concatenate([keep, nv + keep])

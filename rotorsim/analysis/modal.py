@@ -10,7 +10,7 @@ import numpy as np
 import scipy.linalg
 import scipy.sparse.linalg
 
-from rotorsim.analysis.classify import KINDS, ModeLabel, label_modes
+from rotorsim.analysis.classify import KINDS, ModeLabel, label_modes, symmetry_adapt
 from rotorsim.analysis.linearise import LinearSystem
 from rotorsim.build.names import parse_dof
 
@@ -119,6 +119,15 @@ class Modes:
 
         return plot_modes(self, ax=ax)
 
+    def plot_shape(self, rotor: Any, i: int, ax: Any = None) -> Any:
+        """Span-wise u, v, w, alpha of mode ``i`` per blade (:mod:`rotorsim.plotting.shapes`).
+
+        ``rotor`` (the :class:`~rotorsim.spec.RotorSpec`) supplies the geometry.
+        """
+        from rotorsim.plotting.shapes import plot_mode_shape
+
+        return plot_mode_shape(rotor, self, i, ax=ax)
+
 
 def blade_layout_of(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[str]]:
     """Blade count, index array (n_blades, n_blade_dofs) into the DOFs, and DOF kinds.
@@ -197,6 +206,9 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact") -> 
     lam, vec = lam[order], vec[:, order].T.copy()
 
     k = lin.spring_stiffness
+    n_blades, index, _ = blade_layout_of(lin.dof_names)
+    if n_blades > 1:
+        vec = symmetry_adapt(lam, vec, index, k)
     kinds = np.array(["hub" if n.startswith("hub/") else parse_dof(n).kind for n in lin.dof_names])
     energy = np.abs(vec) ** 2 * k
     total = energy.sum(axis=1, keepdims=True)
@@ -219,7 +231,6 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact") -> 
         t_all = np.einsum("md,de,me->m", vec.conj(), m, vec).real
         t_hub = np.einsum("md,de,me->m", vec[:, hub].conj(), m[np.ix_(hub, hub)], vec[:, hub]).real
         hub_kinetic = t_hub / np.where(t_all > 0, t_all, 1.0)
-    n_blades, index, _ = blade_layout_of(lin.dof_names)
     if n_blades > 1:
         bv = vec[:, index]
         labels = label_modes(lam.imag / (2 * math.pi), shares, bv, k[index[0]], hub_kinetic)

@@ -21,7 +21,7 @@ from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import linearise
 from rotorsim.analysis.modal import Modes, modes
 
-__all__ = ["default_workers", "progress_bar", "sweep"]
+__all__ = ["default_workers", "local_solver", "progress_bar", "speed_grid", "sweep"]
 
 _CHUNK = 6
 
@@ -67,6 +67,21 @@ def _walk(model: mujoco.MjModel, speeds: Sequence[float], n_modes: int) -> list[
         out.append(modes(lin, n_modes))
         guess, jac = eq.qpos, lin.accel_jacobian()
     return out
+
+
+def local_solver(xml: str, n_modes: int) -> Callable[[list[float]], list[Modes]]:
+    """``solve(speeds) -> list[Modes]`` in this process, on one model compiled once.
+
+    For the few extra speeds of refinements (tracking, resonances), where a
+    process pool would cost more than it saves.
+    """
+    model = mujoco.MjModel.from_xml_string(xml)
+
+    def solve(speeds: list[float]) -> list[Modes]:
+        with threadpoolctl.threadpool_limits(1):
+            return _walk(model, speeds, n_modes)
+
+    return solve
 
 
 def sweep(

@@ -201,6 +201,56 @@ def _assign(a: Modes, b: Modes, mac_min: float, margin: float) -> tuple[np.ndarr
     return target, ambiguous
 
 
+def _project(basis: np.ndarray, w: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """W-orthogonal projection of the rows of ``v`` on the span of the rows of ``basis``."""
+    gram = (basis.conj() * w) @ basis.T
+    coef = np.linalg.solve(gram, (basis.conj() * w) @ v.T)  # (c, r)
+    return (basis.T @ coef).T
+
+
+def _assign_vectors(vec: np.ndarray, lam: np.ndarray, b: Modes, mac_min: float,
+                    margin: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Map branch vectors to modes of ``b``: targets, ambiguity, the branches' new vectors.
+
+    A branch entering a degenerate cluster of ``b`` continues with the
+    projection of its own vector on the cluster's span: any basis of that
+    span is an eigenbasis, and this one keeps each branch's identity (an
+    accidental near-degeneracy of a 1K and a 2K lag mode, 8e-7 apart, would
+    otherwise hand the branches over at random).
+    """
+    w = _weights(b)
+    pb = b.shapes
+    cross = (vec.conj() * w) @ pb.T
+    nv = np.einsum("rd,d,rd->r", vec.conj(), w, vec).real
+    nb = np.einsum("md,d,md->m", pb.conj(), w, pb).real
+    mac = np.abs(cross) ** 2 / np.outer(nv, nb)
+    clusters = _clusters(b)
+    of = {i: tuple(c) for c in clusters for i in c}
+    for cl in clusters:
+        if len(cl) > 1:
+            proj = _project(pb[cl], w, vec)
+            sub = np.einsum("rd,d,rd->r", proj.conj(), w, proj).real / nv
+            mac[:, cl] = sub[:, None]
+    fa, fb = np.abs(lam), np.abs(b.eigenvalues)
+    dist = np.abs(fa[:, None] - fb[None, :]) / (np.maximum(fa[:, None], fb[None, :]) + 1e-9)
+    rows, cols = scipy.optimize.linear_sum_assignment((1.0 - mac) + 0.1 * dist)
+    target = np.full(len(vec), -1)
+    target[rows] = cols
+    ambiguous = np.zeros(len(vec), dtype=bool)
+    new = vec.copy()
+    for r in range(len(vec)):
+        c = int(target[r])
+        if c < 0:
+            ambiguous[r] = True
+            continue
+        cl = of[c]
+        new[r] = _project(pb[list(cl)], w, vec[r:r + 1])[0] if len(cl) > 1 else pb[c]
+        rivals = [mac[r, j] for j in range(len(fb)) if j not in cl]
+        rival = max(rivals) if rivals else 0.0
+        ambiguous[r] = mac[r, c] < mac_min or rival > mac[r, c] - margin
+    return target, ambiguous, new
+
+
 def track(
     case: str,
     speeds_hz: Sequence[float],
@@ -238,35 +288,45 @@ def track(
         raise ValueError("track needs at least one speed")
     if n_branches is None:
         n_branches = max(1, int(math.floor(len(pts[0][1]) * 0.8)))
-    steps: list[tuple[np.ndarray, np.ndarray]] = []
-    i = 0
-    depth = {j: 0 for j in range(len(pts))}
+    # Branch state: each branch's current shape and eigenvalue.
+    first = pts[0][1]
+    vec = first.shapes[:n_branches].copy()
+    lam = first.eigenvalues[:n_branches].copy()
+    columns = [np.arange(n_branches)]
+    flags = [np.zeros(n_branches, dtype=bool)]
+    depth = {0: 0}
     budget = len(pts)  # refinements allowed in all: at most doubles the work
+    i = 0
     while i < len(pts) - 1:
-        target, amb = _assign(pts[i][1], pts[i + 1][1], mac_min, margin)
-        if (amb[:n_branches].any() and solve is not None and depth.get(i, 0) < max_refine
+        nxt = pts[i + 1][1]
+        if i == 0:
+            # Degenerate clusters of the first speed (1K pairs at rest) take
+            # their basis from the next speed.
+            target_m, amb_m = _assign(first, nxt, mac_min, margin)
+            target, amb = target_m[:n_branches], amb_m[:n_branches]
+            new = nxt.shapes[np.maximum(target, 0)].copy()
+        else:
+            target, amb, new = _assign_vectors(vec, lam, nxt, mac_min, margin)
+        if (amb.any() and solve is not None and depth.get(i, 0) < max_refine
                 and budget > 0):
             budget -= 1
             mid = 0.5 * (pts[i][0] + pts[i + 1][0])
-            new = solve([mid])[0]
+            pts.insert(i + 1, (mid, solve([mid])[0]))
             d = depth.get(i, 0) + 1
-            pts.insert(i + 1, (mid, new))
             depth = {(j + 1 if j > i else j): v for j, v in depth.items()}
             depth[i], depth[i + 1] = d, d
             continue
-        steps.append((target, amb))
+        lost = target < 0
+        target = np.where(lost, columns[-1], target)
+        columns.append(target)
+        flags.append(amb | lost)
+        vec = np.where(lost[:, None], vec, new)
+        lam = nxt.eigenvalues[target]
         i += 1
 
     n_s = len(pts)
-    idx = np.zeros((n_branches, n_s), dtype=int)
-    amb_flags = np.zeros((n_branches, n_s), dtype=bool)
-    idx[:, 0] = np.arange(n_branches)
-    for s, (target, amb) in enumerate(steps):
-        prev = idx[:, s]
-        nxt = target[prev]
-        lost = nxt < 0
-        amb_flags[:, s + 1] = amb[prev] | lost
-        idx[:, s + 1] = np.where(lost, prev, nxt)
+    idx = np.array(columns).T
+    amb_flags = np.array(flags).T
     branches = []
     for b in range(n_branches):
         labs = [pts[s][1].labels[idx[b, s]] for s in range(n_s)]

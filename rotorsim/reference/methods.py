@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from rotorsim.analysis.classify import label_modes
+from rotorsim.analysis.classify import label_modes, symmetry_adapt
 from rotorsim.analysis.modal import Modes
 from rotorsim.reference.beam_fe import fe_assemble, fe_modes
 from rotorsim.reference.fe_assembly import NODE_DOFS
@@ -55,9 +55,21 @@ def fe_as_modes(rotor: RotorSpec, speed_hz: float, *, n_modes: int = 20,
         qh = np.zeros_like(q)
         qh[hub_free] = q[hub_free]
         hub_kinetic = np.real(np.sum(qh.conj() * (asm.mass @ qh), axis=0)) / total
+    # MAC metric for tracking: elastic stiffness diagonal (hub springs, blades).
+    weights = np.tile(np.asarray(fe.blade_weights, dtype=float), rotor.n_blades)
+    if fe.hub_vectors is not None:
+        k_hub = np.array([0.0 if np.isinf(k) else k for k in rotor.hub_stiffness()])
+        weights = np.concatenate([k_hub, weights])
+    blade_vectors = np.array(fe.blade_vectors)
+    if rotor.n_blades > 1:
+        off = 0 if fe.hub_vectors is None else 6
+        nbd = blade_vectors.shape[2]
+        index = off + np.arange(rotor.n_blades * nbd).reshape(rotor.n_blades, nbd)
+        shapes = symmetry_adapt(np.array(fe.eigenvalues), shapes, index, weights)
+        blade_vectors = shapes[:, index]
     labels = label_modes(
         fe.frequencies_hz, dict(fe.shares),
-        fe.blade_vectors if rotor.n_blades > 1 else None,
+        blade_vectors if rotor.n_blades > 1 else None,
         fe.blade_weights if rotor.n_blades > 1 else None,
         hub_kinetic,
     )
@@ -65,7 +77,7 @@ def fe_as_modes(rotor: RotorSpec, speed_hz: float, *, n_modes: int = 20,
         speed_hz=float(speed_hz), method=f"fe-{n_elements}", eigenvalues=np.array(fe.eigenvalues),
         dof_names=tuple(names), shapes=np.array(shapes), labels=tuple(labels),
         n_blades=rotor.n_blades, fingerprint="", dt=0.0,
-        extra={"node_x": np.array(fe.node_x), "fe_shapes": fe.shapes},
+        extra={"node_x": np.array(fe.node_x), "fe_shapes": fe.shapes, "weights": weights},
     )
 
 

@@ -1,0 +1,82 @@
+"""Per-speed cost of the core pipeline: equilibrium, linearisation, eigen-solve.
+
+Prints, for the Princeton blade at 32/64/128 bodies and a 4 x 32-body rotor
+from the same builder, the median wall time [ms] per rotor speed of each
+phase and the ratio of the linearisation's time to the time of the 2 nv + 1
+model evaluations (mj_step) that a one-sided difference needs -- the floor
+of any finite-difference linearisation, measured in the same run.
+
+    python bench/bench_linearise.py [--repeat N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import mujoco
+import threadpoolctl
+
+from rotorsim import build_model, equilibrium, linearise, modes
+from rotorsim.analysis.linearise import LINEARISE_DT
+from rotorsim.examples import princeton_blade, princeton_rotor
+
+SPEED_HZ = 6.0
+
+
+def _median(f, repeat: int) -> tuple[float, object]:
+    times, out = [], None
+    for _ in range(repeat):
+        t = time.perf_counter()
+        out = f()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times), out
+
+
+def bench(name: str, rotor, repeat: int) -> dict:
+    model = build_model(rotor)
+    t_eq, eq = _median(lambda: equilibrium(model, SPEED_HZ), repeat)
+    t_lin, lin = _median(lambda: linearise(model, eq), repeat)
+    t_eig, _ = _median(lambda: modes(lin, 20), repeat)
+
+    # The floor: 2 nv + 1 Euler steps from the equilibrium state.
+    model.opt.timestep, model.opt.integrator = LINEARISE_DT, mujoco.mjtIntegrator.mjINT_EULER
+    data = mujoco.MjData(model)
+    n_eval = 2 * model.nv + 1
+
+    def evals() -> None:
+        for _ in range(n_eval):
+            data.qpos[:], data.qvel[:] = eq.qpos, eq.qvel
+            mujoco.mj_step(model, data)
+
+    t_evals, _ = _median(evals, repeat)
+    return {"case": name, "nv": model.nv, "eq": t_eq, "lin": t_lin, "eig": t_eig,
+            "total": t_eq + t_lin + t_eig, "evals": t_evals, "ratio": t_lin / t_evals}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--threads", type=int, default=1, help="BLAS threads (default 1)")
+    args = parser.parse_args()
+    cases = [(f"princeton-blade x{n}", princeton_blade(n_bodies=n), args.repeat)
+             for n in (32, 64, 128)]
+    cases.append(("rotor 4 x 32 (stiff hub)", princeton_rotor(), max(1, args.repeat // 2)))
+    print(f"rotor speed {SPEED_HZ} Hz, median of {args.repeat} runs, BLAS threads {args.threads}")
+    head = (f"{'case':<26} {'nv':>5} {'equil ms':>9} {'linear ms':>10} {'eigen ms':>9} "
+            f"{'total ms':>9} {'2nv+1 evals ms':>15} {'lin/evals':>10}")
+    print(head)
+    print("-" * len(head))
+    with threadpoolctl.threadpool_limits(args.threads):
+        for name, rotor, rep in cases:
+            r = bench(name, rotor, rep)
+            print(f"{r['case']:<26} {r['nv']:>5} {1e3 * r['eq']:>9.1f} {1e3 * r['lin']:>10.1f} "
+                  f"{1e3 * r['eig']:>9.1f} {1e3 * r['total']:>9.1f} {1e3 * r['evals']:>15.1f} "
+                  f"{r['ratio']:>10.2f}")
+    print("target: total <= 50 ms per speed for 32 bodies; lin/evals ~2 means centred "
+          "differences (4 nv + 1 evaluations) at the cost of plain model evaluations")
+
+
+if __name__ == "__main__":
+    main()

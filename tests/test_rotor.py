@@ -1,0 +1,130 @@
+"""Isolated rotors on elastic hubs: Tables 8 and 10, the 6-blade rotor, ground resonance."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from rotorsim import build_model, load_case, mbs_modes
+from rotorsim.analysis.fan import fan
+from rotorsim.analysis.stability import stability
+from rotorsim.cli import main
+from rotorsim.reference.tables import match_modes, read_table
+
+
+@pytest.mark.parametrize(("table", "speed"), [("table8_rotor4_n0", 0.0),
+                                              ("table10_rotor4_n6", 6.0)])
+def test_rotor4_stiff_tables(rotor4_model, table, speed):
+    res = mbs_modes(rotor4_model, speed, n_modes=40)
+    rows = read_table(table)
+    pairs = match_modes(rows, list(res.labels), list(res.frequencies_hz))
+    missing = [(r.index, r.family, r.order, r.nodal_diameter) for r, f in pairs if f is None]
+    assert not missing, missing
+    for row, f in pairs:
+        ours = abs(f / row.gyrblad_hz - 1) * 100
+        simpack = abs(row.simpack_hz / row.gyrblad_hz - 1) * 100
+        # Table 8 rows 31-34 are garbled in the source (torsion digits).
+        if table.startswith("table8") and 31 <= row.index <= 34:
+            np.testing.assert_allclose(f, row.simpack_hz, rtol=2e-4, atol=0)
+            continue
+        assert ours <= simpack + 0.05, (row, f, ours, simpack)
+
+
+def test_rotor6_offset_modes_at_2hz():
+    res = mbs_modes(build_model(load_case("rotor6-offset")), 2.0, n_modes=24)
+    by = {(lab.family, lab.order, lab.nodal_diameter, lab.whirl): res.frequencies_hz[i]
+          for i, lab in enumerate(res.labels)}
+    # The paper's Figs. 15-18: 2nd 1K regressive flap 6.47 Hz, 1st 1K regressive lag 2.69 Hz.
+    np.testing.assert_allclose(by[("flap", 2, 1, "regressive")], 6.47, rtol=3e-3, atol=0)
+    np.testing.assert_allclose(by[("lag", 1, 1, "regressive")], 2.69, rtol=3e-3, atol=0)
+
+
+@pytest.fixture(scope="module")
+def soft_fan():
+    # 8 bodies per blade: the same fan as 32 (band onset within 0.11 Hz), 30x cheaper.
+    rotor = load_case("rotor4-soft").with_bodies(8)
+    return fan(rotor, np.round(np.arange(0.0, 5.51, 0.1), 6), n_modes=12)
+
+
+def test_soft_hub_fan_coalesces_and_one_goes_unstable(soft_fan):
+    unstable = [b for b in soft_fan.branches if b.growth_rate_per_s.max() > 1e-2]
+    assert len(unstable) == 1
+    b = unstable[0]
+    assert b.nodal_diameter == 1 and b.whirl == "regressive"
+    # Its partner: the other branch of the pair, whose frequency it meets and
+    # whose growth rate mirrors it beyond the coalescence.
+    s = soft_fan.speeds_hz
+    last = s >= 5.0
+    partner = min((p for p in soft_fan.branches if p is not b),
+                  key=lambda p: np.max(np.abs(p.frequency_hz[last] - b.frequency_hz[last])))
+    np.testing.assert_allclose(partner.frequency_hz[last], b.frequency_hz[last], rtol=1e-6, atol=0)
+    np.testing.assert_allclose(partner.growth_rate_per_s[last], -b.growth_rate_per_s[last],
+                               rtol=1e-4, atol=1e-6)
+    # Both are 1K regressive in the coalescence (the paper: "both in regressive
+    # regime now"), carrying lag and hub in-plane motion.
+    for br in (b, partner):
+        labs = [soft_fan.modes[j].labels[int(i)] for j, i in enumerate(br.indices) if last[j]]
+        assert all(lab.nodal_diameter == 1 and lab.whirl == "regressive" for lab in labs)
+        assert all(lab.shares["lag"] > 0.2 and lab.shares["hub"] > 0.2 for lab in labs)
+    # Before the onset the two are apart and neutral.
+    early = (s >= 0.5) & (s <= 4.0)  # at rest both are the degenerate hub pair
+    assert np.all(np.abs(b.frequency_hz[early] - partner.frequency_hz[early]) > 0.2)
+    assert np.max(np.abs(b.growth_rate_per_s[early])) < 1e-4
+
+
+def test_soft_hub_stability_band_32_bodies():
+    model = build_model(load_case("rotor4-soft"))
+    res = stability(model, (4.0, 5.0), step_hz=0.25, case="rotor4-soft")
+    # The paper: coalescence "at around 4.5 Hz".
+    assert res.onset_hz == pytest.approx(4.48, rel=0, abs=0.02)
+    end = stability(model, (6.5, 7.0), step_hz=0.25, case="rotor4-soft")
+    assert end.onset_hz is None or end.onset_hz == pytest.approx(6.5, rel=0, abs=1e-9)
+    assert end.band_end_hz == pytest.approx(6.73, rel=0, abs=0.02)
+
+
+def test_fan_cli_json_and_plot(tmp_path, capsys):
+    out, png = tmp_path / "fan.json", tmp_path / "fan.png"
+    rc = main(["fan", "rotor4-soft", "--bodies", "4", "--dofs", "flap,lag", "--speeds",
+               "4.0:5.5:0.5", "--modes", "6", "--json", str(out), "--plot", str(png), "--quiet"])
+    assert rc == 0
+    data = json.loads(out.read_text())
+    assert data["case"] == "rotor4-soft"
+    n = len(data["speeds_hz"])
+    assert n >= 4 and data["speeds_hz"] == sorted(data["speeds_hz"])
+    for b in data["branches"]:
+        assert set(b) >= {"family", "order", "nodal_diameter", "whirl", "frequency_hz",
+                          "growth_rate_per_s", "ambiguous"}
+        assert len(b["frequency_hz"]) == len(b["growth_rate_per_s"]) == len(b["ambiguous"]) == n
+    assert png.stat().st_size > 10_000
+
+
+def test_stability_cli_json(capsys):
+    rc = main(["stability", "rotor4-soft", "--bodies", "4", "--dofs", "flap,lag",
+               "--range", "4:6", "--step", "0.5", "--json"])
+    assert rc == 0
+    out = json.loads(capsys.readouterr().out)
+    assert set(out) == {"case", "onset_hz", "band_end_hz", "peak_growth_rate_per_s",
+                        "peak_speed_hz"}
+    assert 4.0 < out["onset_hz"] < 6.0 and out["peak_growth_rate_per_s"] > 0
+
+
+def test_single_blade_gyroscopic_resonances():
+    from rotorsim.analysis.fan import fan_resonances
+
+    rotor = load_case("princeton-blade")
+    diagram = fan(rotor, np.round(np.arange(0.0, 10.01, 0.25), 6), n_modes=17)
+    res = fan_resonances(rotor, diagram)
+    by = {frozenset((r.branch, r.partner)): r for r in res}
+    t5 = by[frozenset(("flap 5", "torsion 1"))]
+    t4 = by[frozenset(("flap 4", "torsion 1"))]
+    le = by[frozenset(("lag 5", "elongation 1"))]
+    # The paper's Fig. 5: torsion meets the 5th flap near 3 Hz (mode plots at
+    # 3.02/3.04 Hz), the 4th flap further up; the 5th lag veers with the
+    # elongation near 8.6-9.2 Hz (mode plots at 8.64/9.15 Hz).
+    assert t5.kind == "crossing" and t5.speed_hz == pytest.approx(3.0, rel=0, abs=0.05)
+    assert t4.kind == "crossing" and 6.0 < t4.speed_hz < 7.0
+    assert le.kind == "veering" and le.speed_hz == pytest.approx(8.6, rel=0, abs=0.1)
+    # At a resonance the coupled component is no longer small.
+    assert t5.share > 0.3 and t4.share > 0.3
