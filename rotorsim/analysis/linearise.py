@@ -160,13 +160,16 @@ def linearise(
     if method == "inverse":
         data = state_data(model, eq)
         data.qacc[:] = 0.0
-        dfdq, dfdv, dfda = (np.zeros((nv, nv)) for _ in range(3))
-        mujoco.mjd_inverseFD(model, data, eps, int(centered), dfdq, dfdv, dfda,
+        dfdq, dfdv = np.zeros((nv, nv)), np.zeros((nv, nv))
+        # M = df/da exactly: take it from mj_fullM instead of differencing.
+        mujoco.mjd_inverseFD(model, data, eps, int(centered), dfdq, dfdv, None,
                              None, None, None, None)
+        full = np.zeros((nv, nv))
+        mujoco.mj_fullM(model, data, full)
         sub = np.ix_(keep, keep)
         # mjd_inverseFD returns transposed Jacobians (column = output).
         return LinearSystem(method="inverse", dt=0.0, transition=None,
-                            mass=dfda.T[sub].copy(), damping=dfdv.T[sub].copy(),
+                            mass=full[sub].copy(), damping=dfdv.T[sub].copy(),
                             stiffness=dfdq.T[sub].copy(), **common)
 
     if not (dt > 0):

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 import scipy.linalg
 import scipy.sparse.linalg
+import threadpoolctl
 
 from rotorsim.analysis.classify import KINDS, ModeLabel, label_modes, symmetry_adapt
 from rotorsim.analysis.linearise import LinearSystem
@@ -152,11 +153,18 @@ def blade_layout_of(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[s
 def _eig(matrix: np.ndarray, n_dof: int, n_want: int, sigma: float
          ) -> tuple[np.ndarray, np.ndarray]:
     size = matrix.shape[0]
-    if size <= _DENSE_LIMIT or 2 * n_want + 10 >= size - 2:
-        val, vec = scipy.linalg.eig(matrix, check_finite=False)
-    else:
-        # Only the lowest modes are wanted: shift-invert Arnoldi about sigma.
-        val, vec = scipy.sparse.linalg.eigs(matrix, k=2 * n_want + 10, sigma=sigma, which="LM")
+    # One BLAS thread: identical results whatever the machine's thread count,
+    # and multi-threaded OpenBLAS on a busy 2-core machine was measured 80x
+    # slower on these sizes (3.7 s instead of 48 ms for a 256 x 256 eig).
+    with threadpoolctl.threadpool_limits(1):
+        if size <= _DENSE_LIMIT or 2 * n_want + 10 >= size - 2:
+            val, vec = scipy.linalg.eig(matrix, check_finite=False)
+        else:
+            # Only the lowest modes are wanted: shift-invert Arnoldi about
+            # sigma, from a fixed start vector so results are reproducible.
+            v0 = np.ones(size) / np.sqrt(size)
+            val, vec = scipy.sparse.linalg.eigs(matrix, k=2 * n_want + 10, sigma=sigma,
+                                                which="LM", v0=v0)
     return val, vec[:n_dof]
 
 

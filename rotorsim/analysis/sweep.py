@@ -11,6 +11,7 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import sys
+import time
 from collections.abc import Callable, Sequence
 
 import mujoco
@@ -62,9 +63,16 @@ def _walk(model: mujoco.MjModel, speeds: Sequence[float], n_modes: int) -> list[
     out = []
     guess = jac = None
     for n in speeds:
+        t0 = time.perf_counter()
         eq = equilibrium(model, n, qpos_guess=guess, accel_jacobian=jac)
+        t1 = time.perf_counter()
         lin = linearise(model, eq)
-        out.append(modes(lin, n_modes))
+        t2 = time.perf_counter()
+        m = modes(lin, n_modes)
+        t3 = time.perf_counter()
+        # Phase timings [s] for the benchmarks (not part of the results' identity).
+        m.extra["timing"] = {"equilibrium": t1 - t0, "linearise": t2 - t1, "eigen": t3 - t2}
+        out.append(m)
         guess, jac = eq.qpos, lin.accel_jacobian()
     return out
 
