@@ -8,9 +8,9 @@ Usage::
 Rows: rotor4-soft with 32 bodies and all DOFs (RK4 and semi-implicit Euler
 at dt = sim_timestep = 0.5 / omega_max, a short span only), and the reduced
 demo model (4 bodies, flap + lag, RK4) used by tests/test_sim.py, each
-without a log, with the default log (a sample every ~5 ms, /tf at 50 Hz)
+without a log, with the default log (a sample every ~20 ms, /tf at 25 Hz)
 and with a denser (32-body Euler: every 41 steps, ~0.5 ms) or sparser
-(demo: every 20 steps, ~20 ms) log. The overhead column
+(demo: every 5 steps, ~5 ms) log. The overhead column
 is wall(log) / wall(no log) - 1; the target is at most 20 %.
 """
 
@@ -41,18 +41,18 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--full-span", type=float, default=0.05,
                         help="simulated time of the 32-body runs [s] (default 0.05)")
-    parser.add_argument("--demo-span", type=float, default=10.0,
-                        help="simulated time of the demo runs [s] (default 10)")
-    parser.add_argument("--repeat", type=int, default=2,
-                        help="runs per row, the fastest kept (default 2)")
+    parser.add_argument("--demo-span", type=float, default=30.0,
+                        help="simulated time of the demo runs [s] (default 30)")
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="runs per row, the fastest kept (default 3)")
     args = parser.parse_args()
 
     full = load_case("rotor4-soft")
     demo = full.with_bodies(4).with_dofs(("flap", "lag"))
     cases = [
-        ("rotor4-soft 4x32 all DOFs", full, "rk4", args.full_span, args.repeat, [None]),
+        ("rotor4-soft 4x32 all DOFs", full, "rk4", args.full_span, args.repeat, [None, 405]),
         ("rotor4-soft 4x32 all DOFs", full, "euler", args.full_span, args.repeat, [None, 41]),
-        ("demo 4x4 flap+lag", demo, "rk4", args.demo_span, args.repeat, [None, 20]),
+        ("demo 4x4 flap+lag", demo, "rk4", args.demo_span, args.repeat, [None, 5]),
     ]
     head = (f"{'model':<26} {'integrator':<10} {'dt [s]':>9} {'log every':>14} "
             f"{'sim [s]':>8} {'wall [s]':>9} {'sim-s/wall-s':>13} {'overhead':>9}")

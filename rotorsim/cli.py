@@ -97,9 +97,40 @@ def _modes_result(args: argparse.Namespace, rotor: RotorSpec) -> Any:
                            n_elements=args.elements)
 
 
+def _mode_plots(args: argparse.Namespace, rotor: RotorSpec, result: Any) -> None:
+    if args.plot:
+        fig, _ = result.plot()
+        _save(fig, args.plot)
+    if args.shape is None:
+        return
+    i = args.shape - 1
+    if not 0 <= i < len(result):
+        raise CliError(f"--shape must be between 1 and {len(result)}, got {args.shape}")
+    if args.shape_plot:
+        fig, _ = result.plot_shape(rotor, i)
+        _save(fig, args.shape_plot)
+    if args.snapshot:
+        if args.method != "mbs":
+            raise CliError("--snapshot needs --method mbs (it poses the MuJoCo model)")
+        from rotorsim.analysis import equilibrium
+        from rotorsim.build import build_model
+        from rotorsim.plotting.shapes import plot_mode_3d
+
+        model = build_model(rotor)
+        fig, _ = plot_mode_3d(rotor, model, equilibrium(model, args.speed), result, i)
+        _save(fig, args.snapshot)
+
+
+def _save(fig: Any, path: str) -> None:
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(target, dpi=150, bbox_inches="tight")
+
+
 def cmd_modes(args: argparse.Namespace) -> int:
     rotor = _rotor(args)
     result = _modes_result(args, rotor)
+    _mode_plots(args, rotor, result)
     if args.json:
         out = {"case": rotor.name, "speed_hz": args.speed, "bodies": rotor.blade.n_bodies,
                "method": args.method}
@@ -160,12 +191,10 @@ def cmd_fan(args: argparse.Namespace) -> int:
             target = Path(args.shares_plot)
             if len(set(wanted)) > 1:
                 target = target.with_name(f"{target.stem}-{name.replace(' ', '_')}{target.suffix}")
-            target.parent.mkdir(parents=True, exist_ok=True)
-            fig.savefig(target, dpi=150, bbox_inches="tight")
+            _save(fig, str(target))
     if args.plot:
         fig, _ = result.plot(fmax=args.fmax)
-        Path(args.plot).parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(args.plot, dpi=150, bbox_inches="tight")
+        _save(fig, args.plot)
     n_amb = sum(int(b.ambiguous.any()) for b in result.branches)
     print(f"{rotor.name}: {len(result.branches)} branches over {len(result.speeds_hz)} speeds "
           f"({len(result.speeds_hz) - len(speeds)} added by refinement), "
@@ -249,6 +278,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--linearisation", choices=["transition", "inverse"], default="transition",
                    help="MuJoCo FD path for --method mbs (default transition)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    p.add_argument("--plot", metavar="FILE.png", help="bar chart of the frequencies")
+    p.add_argument("--shape", type=_positive_int("--shape"), metavar="I",
+                   help="mode number (1 = lowest) for --shape-plot / --snapshot")
+    p.add_argument("--shape-plot", metavar="FILE.png",
+                   help="span-wise u, v, w, alpha of mode I per blade")
+    p.add_argument("--snapshot", metavar="FILE.png", help="3-D snapshot of mode I (mbs)")
     p.set_defaults(func=cmd_modes)
 
     p = sub.add_parser("fan", help="fan (Campbell) diagram with mode tracking")

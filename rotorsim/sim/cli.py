@@ -157,7 +157,7 @@ def register(sub: Any) -> None:
     p.add_argument("--bodies", type=_count("--bodies"), help="rigid bodies per blade")
     p.add_argument("--dofs", help="comma-separated blade DOFs, e.g. flap,lag")
     p.add_argument("--log-every", type=_count("--log-every"), metavar="N",
-                   help="steps between logged samples (default: about 5 ms)")
+                   help="steps between logged samples (default: about 20 ms)")
     p.add_argument("--max-hub", type=_number("--max-hub", positive=True), default=1.0,
                    metavar="M", help="hub displacement bound [m] (default 1)")
     p.add_argument("--max-angle", type=_number("--max-angle", positive=True), default=1.0,
