@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from rotorsim.cases import case_names, load_case
+from rotorsim.cliargs import add_model_options, count, number, rotor_from_args
 from rotorsim.spec import RotorSpec, SpecError
 
 __all__ = ["main"]
@@ -19,41 +20,6 @@ __all__ = ["main"]
 
 class CliError(Exception):
     """A user error: printed as one line, exit status 2."""
-
-
-def _float(name: str) -> Callable[[str], float]:
-    def parse(text: str) -> float:
-        try:
-            v = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
-        if not math.isfinite(v):
-            raise argparse.ArgumentTypeError(f"{name} must be finite, got {text!r}")
-        return v
-
-    return parse
-
-
-def _positive_int(name: str) -> Callable[[str], int]:
-    def parse(text: str) -> int:
-        try:
-            v = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
-        if v < 1:
-            raise argparse.ArgumentTypeError(f"{name} must be at least 1, got {text!r}")
-        return v
-
-    return parse
-
-
-def _rotor(args: argparse.Namespace) -> RotorSpec:
-    rotor = load_case(args.case)
-    if getattr(args, "bodies", None):
-        rotor = rotor.with_bodies(args.bodies)
-    if getattr(args, "dofs", None):
-        rotor = rotor.with_dofs(tuple(d.strip() for d in args.dofs.split(",") if d.strip()))
-    return rotor
 
 
 def _write_atomic(path: Path, text: str) -> None:
@@ -66,7 +32,7 @@ def _write_atomic(path: Path, text: str) -> None:
 def cmd_build(args: argparse.Namespace) -> int:
     from rotorsim.build import to_xml
 
-    rotor = _rotor(args)
+    rotor = rotor_from_args(args)
     xml = to_xml(rotor)
     if args.output in (None, "-"):
         sys.stdout.write(xml)
@@ -128,7 +94,7 @@ def _save(fig: Any, path: str) -> None:
 
 
 def cmd_modes(args: argparse.Namespace) -> int:
-    rotor = _rotor(args)
+    rotor = rotor_from_args(args)
     result = _modes_result(args, rotor)
     _mode_plots(args, rotor, result)
     if args.json:
@@ -161,7 +127,7 @@ def cmd_fan(args: argparse.Namespace) -> int:
     from rotorsim.analysis.fan import fan
     from rotorsim.analysis.sweep import speed_grid
 
-    rotor = _rotor(args)
+    rotor = rotor_from_args(args)
     parts = _range(args.speeds, "--speeds")
     if len(parts) != 3:
         raise CliError(f"--speeds must be START:STOP:STEP, got {args.speeds!r}")
@@ -218,7 +184,7 @@ def cmd_stability(args: argparse.Namespace) -> int:
     from rotorsim.analysis.sweep import progress_bar
     from rotorsim.build import build_model
 
-    rotor = _rotor(args)
+    rotor = rotor_from_args(args)
     parts = _range(args.range, "--range")
     if len(parts) != 2:
         raise CliError(f"--range must be A:B, got {args.range!r}")
@@ -259,27 +225,25 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("build", help="write a case's MJCF model")
     p.add_argument("case", metavar="CASE")
     p.add_argument("-o", "--output", metavar="FILE.xml", help="output file (default stdout)")
-    p.add_argument("--bodies", type=_positive_int("--bodies"), help="rigid bodies per blade")
-    p.add_argument("--dofs", help="comma-separated blade DOFs, e.g. flap,lag")
+    add_model_options(p)
     p.set_defaults(func=cmd_build)
 
     p = sub.add_parser("modes", help="eigenmodes at one rotor speed")
     p.add_argument("case", metavar="CASE")
-    p.add_argument("--speed", type=_float("--speed"), required=True, metavar="HZ",
+    p.add_argument("--speed", type=number("--speed"), required=True, metavar="HZ",
                    help="rotor speed n [Hz]")
-    p.add_argument("--bodies", type=_positive_int("--bodies"), help="rigid bodies per blade")
-    p.add_argument("--dofs", help="comma-separated blade DOFs, e.g. flap,lag")
-    p.add_argument("--modes", type=_positive_int("--modes"), default=20,
+    add_model_options(p)
+    p.add_argument("--modes", type=count("--modes"), default=20,
                    help="number of lowest modes (default 20)")
     p.add_argument("--method", choices=["mbs", "fe", "analytic"], default="mbs",
                    help="MuJoCo multibody chain (default), rotating-beam FE, or analytic model")
-    p.add_argument("--elements", type=_positive_int("--elements"), default=32,
+    p.add_argument("--elements", type=count("--elements"), default=32,
                    help="FE elements per blade (--method fe, default 32)")
     p.add_argument("--linearisation", choices=["transition", "inverse"], default="transition",
                    help="MuJoCo FD path for --method mbs (default transition)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.add_argument("--plot", metavar="FILE.png", help="bar chart of the frequencies")
-    p.add_argument("--shape", type=_positive_int("--shape"), metavar="I",
+    p.add_argument("--shape", type=count("--shape"), metavar="I",
                    help="mode number (1 = lowest) for --shape-plot / --snapshot")
     p.add_argument("--shape-plot", metavar="FILE.png",
                    help="span-wise u, v, w, alpha of mode I per blade")
@@ -289,14 +253,13 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("fan", help="fan (Campbell) diagram with mode tracking")
     p.add_argument("case", metavar="CASE")
     p.add_argument("--speeds", required=True, metavar="START:STOP:STEP", help="rotor speeds [Hz]")
-    p.add_argument("--modes", type=_positive_int("--modes"), default=20,
+    p.add_argument("--modes", type=count("--modes"), default=20,
                    help="branches to track (default 20)")
-    p.add_argument("--bodies", type=_positive_int("--bodies"), help="rigid bodies per blade")
-    p.add_argument("--dofs", help="comma-separated blade DOFs, e.g. flap,lag")
+    add_model_options(p)
     p.add_argument("--json", metavar="FILE", help="write the branches as JSON")
     p.add_argument("--plot", metavar="FILE.png", help="write the fan diagram")
-    p.add_argument("--fmax", type=_float("--fmax"), help="upper frequency of the plot [Hz]")
-    p.add_argument("--workers", type=_positive_int("--workers"), help="processes (default: cores)")
+    p.add_argument("--fmax", type=number("--fmax"), help="upper frequency of the plot [Hz]")
+    p.add_argument("--workers", type=count("--workers"), help="processes (default: cores)")
     p.add_argument("--resonances", action="store_true",
                    help="locate gyroscopic resonances (coupled-share peaks, veerings)")
     p.add_argument("--shares-plot", metavar="FILE.png",
@@ -309,11 +272,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("stability", help="onset and end of the unstable speed band")
     p.add_argument("case", metavar="CASE")
     p.add_argument("--range", default="0:6", metavar="A:B", help="speeds [Hz] (default 0:6)")
-    p.add_argument("--step", type=_float("--step"), default=0.1, help="scan step [Hz]")
-    p.add_argument("--modes", type=_positive_int("--modes"), default=20,
+    p.add_argument("--step", type=number("--step"), default=0.1, help="scan step [Hz]")
+    p.add_argument("--modes", type=count("--modes"), default=20,
                    help="lowest modes examined (default 20)")
-    p.add_argument("--bodies", type=_positive_int("--bodies"), help="rigid bodies per blade")
-    p.add_argument("--dofs", help="comma-separated blade DOFs, e.g. flap,lag")
+    add_model_options(p)
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_stability)

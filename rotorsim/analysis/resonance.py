@@ -17,13 +17,13 @@ bisection on the hand-over), following the branch by MAC.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from rotorsim.analysis.modal import Modes
+from rotorsim.analysis.search import golden_max
 from rotorsim.analysis.track import FanDiagram, mac_matrix
 
 __all__ = ["Resonance", "find_resonances"]
@@ -78,19 +78,7 @@ def _refine_peak(fan: FanDiagram, b: int, s: int, kind: str,
         m = solve([x])[0]
         return m.labels[_best(ref, i_ref, m)].shares[kind]
 
-    g = (math.sqrt(5) - 1) / 2
-    x1, x2 = hi - g * (hi - lo), lo + g * (hi - lo)
-    f1, f2 = share(x1), share(x2)
-    while hi - lo > tol:
-        if f1 > f2:
-            hi, x2, f2 = x2, x1, f1
-            x1 = hi - g * (hi - lo)
-            f1 = share(x1)
-        else:
-            lo, x1, f1 = x1, x2, f2
-            x2 = lo + g * (hi - lo)
-            f2 = share(x2)
-    return 0.5 * (lo + hi), max(f1, f2)
+    return golden_max(share, float(lo), float(hi), tol)
 
 
 def _refine_handover(fan: FanDiagram, b: int, s: int, own: str, kind: str,

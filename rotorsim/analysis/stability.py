@@ -14,6 +14,7 @@ import threadpoolctl
 from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import linearise
 from rotorsim.analysis.modal import Modes, modes
+from rotorsim.analysis.search import golden_max
 
 __all__ = ["GROWTH_THRESHOLD", "Stability", "max_growth", "stability"]
 
@@ -155,21 +156,9 @@ def stability(
         if unstable.any():
             i = int(np.argmax(values))
             lo, hi = scan[max(i - 1, 0)], scan[min(i + 1, n - 1)]
-            # Golden-section refinement of the peak inside its bracket.
-            g = (math.sqrt(5) - 1) / 2
-            x1, x2 = hi - g * (hi - lo), lo + g * (hi - lo)
-            f1, f2 = growth(x1), growth(x2)
-            while hi - lo > tol_hz:
-                if f1 > f2:
-                    hi, x2, f2 = x2, x1, f1
-                    x1 = hi - g * (hi - lo)
-                    f1 = growth(x1)
-                else:
-                    lo, x1, f1 = x1, x2, f2
-                    x2 = lo + g * (hi - lo)
-                    f2 = growth(x2)
-            peak_speed = round(float(0.5 * (lo + hi)), 6)
-            peak = max(float(np.max(values)), growth(peak_speed))
+            x, best = golden_max(growth, float(lo), float(hi), tol_hz)
+            peak_speed = round(float(x), 6)
+            peak = max(float(np.max(values)), best, growth(peak_speed))
     return Stability(case=case, range_hz=(a, b), onset_hz=onset, band_end_hz=end,
                      peak_growth_rate_per_s=peak, peak_speed_hz=peak_speed,
                      scan_hz=scan, scan_growth=values, tol_hz=tol_hz)

@@ -10,39 +10,12 @@ import argparse
 import json
 import math
 import sys
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from rotorsim.cliargs import add_model_options, count, number, rotor_from_args
+
 __all__ = ["register"]
-
-
-def _number(name: str, *, positive: bool = False) -> Callable[[str], float]:
-    def parse(text: str) -> float:
-        try:
-            v = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
-        if not math.isfinite(v) or v < 0 or (positive and v == 0):
-            need = "positive" if positive else "non-negative"
-            raise argparse.ArgumentTypeError(f"{name} must be a finite {need} number, "
-                                             f"got {text!r}")
-        return v
-
-    return parse
-
-
-def _count(name: str) -> Callable[[str], int]:
-    def parse(text: str) -> int:
-        try:
-            v = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
-        if v < 1:
-            raise argparse.ArgumentTypeError(f"{name} must be at least 1, got {text!r}")
-        return v
-
-    return parse
 
 
 def _window(text: str) -> tuple[float, float]:
@@ -58,14 +31,9 @@ def _window(text: str) -> tuple[float, float]:
 
 def cmd_simulate(args: argparse.Namespace) -> int:
     """Run :func:`rotorsim.sim.simulate` and print a summary."""
-    from rotorsim.cases import load_case
     from rotorsim.sim.simulate import simulate
 
-    rotor = load_case(args.case)
-    if args.bodies:
-        rotor = rotor.with_bodies(args.bodies)
-    if args.dofs:
-        rotor = rotor.with_dofs(tuple(d.strip() for d in args.dofs.split(",") if d.strip()))
+    rotor = rotor_from_args(args)
     out = Path(args.out) if args.out else Path("logs") / f"{rotor.name}-{args.speed:g}hz.mcap"
     res = simulate(rotor, args.speed, args.duration, spinup_s=args.spinup, hold_s=args.hold,
                    perturb=args.perturb, dt=args.dt, integrator=args.integrator,
@@ -140,27 +108,29 @@ def register(sub: Any) -> None:
     """Add ``simulate``, ``replay`` and ``info`` to an argparse subparsers object."""
     p = sub.add_parser("simulate", help="spin up, perturb and simulate; log to MCAP")
     p.add_argument("case", metavar="CASE")
-    p.add_argument("--speed", type=_number("--speed"), required=True, metavar="HZ",
+    p.add_argument("--speed", type=number("--speed", sign="non-negative"), required=True,
+                   metavar="HZ",
                    help="rotor speed n [Hz]")
-    p.add_argument("--duration", type=_number("--duration", positive=True), required=True,
+    p.add_argument("--duration", type=number("--duration", sign="positive"), required=True,
                    metavar="S", help="total simulated time from t = 0 [s]")
-    p.add_argument("--spinup", type=_number("--spinup"), default=5.0, metavar="S",
+    p.add_argument("--spinup", type=number("--spinup", sign="non-negative"), default=5.0,
+                   metavar="S",
                    help="spin-up ramp of the drive target [s] (default 5)")
-    p.add_argument("--hold", type=_number("--hold"), default=0.5, metavar="S",
+    p.add_argument("--hold", type=number("--hold", sign="non-negative"), default=0.5,
+                   metavar="S",
                    help="hold at speed before the perturbation [s] (default 0.5)")
     p.add_argument("--perturb", default="hub:10", metavar="P",
                    help="none | hub:IMPULSE_Ns[:DIRECTION_deg] | lag:BLADE:RAD (default hub:10)")
-    p.add_argument("--dt", type=_number("--dt", positive=True), metavar="S",
+    p.add_argument("--dt", type=number("--dt", sign="positive"), metavar="S",
                    help="time step [s] (default 0.5 / omega_max, see docs/simulation.md)")
     p.add_argument("--integrator", choices=["rk4", "euler", "implicit", "implicitfast"],
                    default="rk4", help="MuJoCo integrator (default rk4)")
-    p.add_argument("--bodies", type=_count("--bodies"), help="rigid bodies per blade")
-    p.add_argument("--dofs", help="comma-separated blade DOFs, e.g. flap,lag")
-    p.add_argument("--log-every", type=_count("--log-every"), metavar="N",
+    add_model_options(p)
+    p.add_argument("--log-every", type=count("--log-every"), metavar="N",
                    help="steps between logged samples (default: about 20 ms)")
-    p.add_argument("--max-hub", type=_number("--max-hub", positive=True), default=1.0,
+    p.add_argument("--max-hub", type=number("--max-hub", sign="positive"), default=1.0,
                    metavar="M", help="hub displacement bound [m] (default 1)")
-    p.add_argument("--max-angle", type=_number("--max-angle", positive=True), default=1.0,
+    p.add_argument("--max-angle", type=number("--max-angle", sign="positive"), default=1.0,
                    metavar="RAD", help="joint angle bound [rad] (default 1)")
     p.add_argument("--out", metavar="FILE.mcap",
                    help="log file (default logs/CASE-SPEEDhz.mcap)")
@@ -172,13 +142,13 @@ def register(sub: Any) -> None:
     p.add_argument("log", metavar="LOG")
     p.add_argument("--plot", metavar="FILE.png", help="hub motion and blade lag vs time")
     p.add_argument("--video", metavar="FILE.mp4|.gif", help="offscreen rendering of the run")
-    p.add_argument("--fps", type=_number("--fps", positive=True), default=30.0,
+    p.add_argument("--fps", type=number("--fps", sign="positive"), default=30.0,
                    help="video frames per second (default 30)")
-    p.add_argument("--video-speed", type=_number("--video-speed", positive=True), default=1.0,
+    p.add_argument("--video-speed", type=number("--video-speed", sign="positive"), default=1.0,
                    metavar="X", help="simulated seconds per video second (default 1)")
     p.add_argument("--window", type=_window, metavar="T0,T1",
                    help="fit window [s] (default: second half after the perturbation)")
-    p.add_argument("--bin", type=_number("--bin", positive=True), default=0.5, metavar="S",
+    p.add_argument("--bin", type=number("--bin", sign="positive"), default=0.5, metavar="S",
                    help="bin width of the envelope peaks [s] (default 0.5)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=cmd_replay)

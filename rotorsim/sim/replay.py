@@ -25,6 +25,7 @@ import mujoco
 import numpy as np
 
 from rotorsim.sim.log import LogData, read_log
+from rotorsim.sim.simulate import TrajectoryViews
 from rotorsim.spec import RotorSpec, loads_toml
 
 __all__ = ["DEFAULT_BIN_S", "GrowthFit", "ReplayResult", "fit_growth", "replay"]
@@ -120,7 +121,7 @@ def fit_growth(time: np.ndarray, amplitude: np.ndarray, window: tuple[float, flo
 
 
 @dataclass(frozen=True, eq=False)
-class ReplayResult:
+class ReplayResult(TrajectoryViews):
     """A run read back from its log (array names as in :class:`SimResult`).
 
     Attributes
@@ -175,16 +176,6 @@ class ReplayResult:
     tip: np.ndarray
     events: tuple[tuple[float, str, str], ...]
     fit: GrowthFit
-
-    @property
-    def hub_radius(self) -> np.ndarray:
-        """In-plane hub displacement magnitude (n,) [m]."""
-        return np.hypot(self.hub[:, 0], self.hub[:, 1])
-
-    @property
-    def tip_lag(self) -> np.ndarray:
-        """Lag tip deflection (n, n_blades) [m]."""
-        return self.tip[:, :, 1]
 
     @property
     def growth_rate_per_s(self) -> float:

@@ -34,7 +34,7 @@ from rotorsim.build.names import DRIVE_JOINT, HUB_BODY, ROTOR_BODY
 from rotorsim.sim.log import DEFAULT_CHUNK_SIZE, LogWriter
 from rotorsim.spec import RotorSpec, dumps_toml
 
-__all__ = ["INTEGRATORS", "Perturbation", "SimResult", "simulate"]
+__all__ = ["INTEGRATORS", "Perturbation", "SimResult", "TrajectoryViews", "simulate"]
 
 #: Integrators by name, and the largest dt * omega_max_estimate(rotor) accepted.
 #: The limits of the test equation (Euler 2, RK4 2.8) scaled by 0.6: the
@@ -130,8 +130,35 @@ class Perturbation:
         return "none"
 
 
+class TrajectoryViews:
+    """Views shared by simulated and replayed runs (on their ``hub``, ``tip``,
+    ``qpos`` and ``joint_names`` fields)."""
+
+    hub: np.ndarray
+    tip: np.ndarray
+    qpos: np.ndarray
+    joint_names: tuple[str, ...]
+
+    @property
+    def hub_radius(self) -> np.ndarray:
+        """In-plane hub displacement magnitude sqrt(x^2 + y^2) (n,) [m]."""
+        return np.hypot(self.hub[:, 0], self.hub[:, 1])
+
+    @property
+    def tip_lag(self) -> np.ndarray:
+        """Lag tip deflection (n, n_blades) [m]."""
+        return self.tip[:, :, 1]
+
+    def joint(self, name: str) -> np.ndarray:
+        """Position history (n,) [m or rad] of the joint called ``name``."""
+        try:
+            return self.qpos[:, list(self.joint_names).index(name)]
+        except ValueError:
+            raise ValueError(f"no joint {name!r} in this run") from None
+
+
 @dataclass(frozen=True, eq=False)
-class SimResult:
+class SimResult(TrajectoryViews):
     """A simulated run, sampled every ``log_every`` steps (what the log holds).
 
     Attributes
@@ -192,23 +219,6 @@ class SimResult:
     steps: int
     wall_s: float
     log_path: Path | None
-
-    @property
-    def hub_radius(self) -> np.ndarray:
-        """In-plane hub displacement magnitude sqrt(x^2 + y^2) (n,) [m]."""
-        return np.hypot(self.hub[:, 0], self.hub[:, 1])
-
-    @property
-    def tip_lag(self) -> np.ndarray:
-        """Lag tip deflection (n, n_blades) [m]."""
-        return self.tip[:, :, 1]
-
-    def joint(self, name: str) -> np.ndarray:
-        """Position history (n,) [m or rad] of the joint called ``name``."""
-        try:
-            return self.qpos[:, self.joint_names.index(name)]
-        except ValueError:
-            raise ValueError(f"no joint {name!r} in this run") from None
 
     @property
     def sim_per_wall(self) -> float:
