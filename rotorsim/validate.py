@@ -27,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from rotorsim.blas import one_blas_thread
 from rotorsim.reference.resonance_fe import LocatedResonance, ResonanceRow, resonance_rows
 from rotorsim.reference.tables import TABLES, TableRow, match_modes, read_table
 
@@ -507,7 +508,6 @@ def run_validation(*, fast: bool = False, progress: Progress | None = None,
     workers : int, optional
         Processes for the MBS fan sweep (default: the cores available).
     """
-    import threadpoolctl
 
     from rotorsim.cases import load_case
     from rotorsim.reference.resonance_fe import blade_fan, locate_resonances, solver
@@ -515,7 +515,7 @@ def run_validation(*, fast: bool = False, progress: Progress | None = None,
     say = progress or (lambda _msg: None)
     t0 = time.perf_counter()
     # One BLAS thread: many small eigen-solves, up to 6x faster on a loaded machine.
-    with threadpoolctl.threadpool_limits(1):
+    with one_blas_thread():
         tables = []
         for name in ("table7_blade_n0", "table8_rotor4_n0", "table9_blade_n6",
                      "table10_rotor4_n6"):

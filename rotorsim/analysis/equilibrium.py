@@ -10,6 +10,7 @@ found directly by Newton's method on the inverse-dynamics residual
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import mujoco
@@ -84,6 +85,27 @@ def _accel_residual(model: mujoco.MjModel, data: mujoco.MjData, keep: np.ndarray
     return float(np.max(np.abs(data.qacc[keep]))) if keep.size else 0.0
 
 
+def _chord(model: mujoco.MjModel, data: mujoco.MjData, keep: np.ndarray, residual: float,
+           tol: float, step: Callable[[mujoco.MjData], np.ndarray], max_steps: int = 8
+           ) -> tuple[float, int]:
+    """q -= step(data) while each step at least halves the residual.
+
+    Returns the residual and the steps kept; a step that does not contract
+    is undone.
+    """
+    n = 0
+    while residual > tol and n < max_steps:
+        saved = data.qpos.copy()
+        data.qpos[keep] -= step(data)
+        new = _accel_residual(model, data, keep)
+        if not new < 0.5 * residual:
+            data.qpos[:] = saved
+            _accel_residual(model, data, keep)
+            break
+        residual, n = new, n + 1
+    return residual, n
+
+
 def equilibrium(
     model: mujoco.MjModel,
     speed_hz: float,
@@ -141,13 +163,21 @@ def equilibrium(
     if accel_jacobian is not None:
         # Chord steps on the accelerations with a nearby Jacobian.
         lu = scipy.linalg.lu_factor(accel_jacobian)
-        while residual > tol and it < 8:
-            data.qpos[keep] -= scipy.linalg.lu_solve(lu, data.qacc[keep])
-            it += 1
-            new = _accel_residual(model, data, keep)
-            if not new < 0.5 * residual:
-                break
-            residual = new
+        residual, it = _chord(model, data, keep, residual, tol,
+                              lambda d: scipy.linalg.lu_solve(lu, d.qacc[keep]))
+    springs = model.jnt_stiffness[model.dof_jntid[keep]]
+    if residual > tol and np.all(springs > 0):
+        # Chord steps with the joint springs alone: the spun-up blade only
+        # stretches, and the centrifugal softening of the stiff axial joints
+        # is ~1e-3 of their springs, so this converges in a few cheap steps
+        # where it applies; otherwise it stops at once and Newton takes over.
+        def spring_step(d: mujoco.MjData) -> np.ndarray:
+            d.qacc[:] = 0.0
+            mujoco.mj_inverse(model, d)
+            return d.qfrc_inverse[keep] / springs
+
+        residual, n = _chord(model, data, keep, residual, tol, spring_step)
+        it += n
     while residual > tol:
         if it >= max_iter:
             raise EquilibriumError(

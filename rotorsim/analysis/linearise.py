@@ -174,16 +174,16 @@ def linearise(
 
     if not (dt > 0):
         raise ValueError(f"dt must be positive, got {dt!r}")
+    data = state_data(model, eq)
     full = np.zeros((nv, nv))
-    mujoco.mj_fullM(model, state_data(model, eq), full)
+    mujoco.mj_fullM(model, data, full)
     saved = (model.opt.timestep, model.opt.integrator, model.opt.disableflags)
     model.opt.timestep = dt
     model.opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
     # Explicit damping keeps the step v+ = v + dt a(q, v) exactly, so that
-    # the continuous Jacobian can be recovered from it (see continuous()).
+    # the continuous Jacobian can be recovered from it (see state_matrix()).
     model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_EULERDAMP)
     try:
-        data = state_data(model, eq)
         a = np.zeros((2 * nv + model.na, 2 * nv + model.na))
         mujoco.mjd_transitionFD(model, data, eps, int(centered), a, None, None, None)
     finally:

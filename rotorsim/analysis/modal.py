@@ -9,10 +9,10 @@ from typing import Any
 import numpy as np
 import scipy.linalg
 import scipy.sparse.linalg
-import threadpoolctl
 
 from rotorsim.analysis.classify import KINDS, ModeLabel, label_modes, symmetry_adapt
 from rotorsim.analysis.linearise import LinearSystem
+from rotorsim.blas import one_blas_thread
 from rotorsim.build.names import parse_dof
 
 __all__ = ["Modes", "blade_layout_of", "eigen", "modes"]
@@ -156,7 +156,7 @@ def _eig(matrix: np.ndarray, n_dof: int, n_want: int, sigma: float
     # One BLAS thread: identical results whatever the machine's thread count,
     # and multi-threaded OpenBLAS on a busy 2-core machine was measured 80x
     # slower on these sizes (3.7 s instead of 48 ms for a 256 x 256 eig).
-    with threadpoolctl.threadpool_limits(1):
+    with one_blas_thread():
         if size <= _DENSE_LIMIT or 2 * n_want + 10 >= size - 2:
             val, vec = scipy.linalg.eig(matrix, check_finite=False)
         else:
@@ -185,8 +185,56 @@ def eigen(lin: LinearSystem, n_want: int, how: str = "exact") -> tuple[np.ndarra
         return np.log(z.astype(complex)) / lin.dt, vec
     if how != "exact":
         raise ValueError(f"eigen must be 'exact' or 'log', got {how!r}")
+    state = lin.state_matrix()
+    if 2 * lin.n_dof <= _DENSE_LIMIT:
+        conservative = _gyroscopic_eig(lin.mass, state, lin.n_dof, n_want)
+        if conservative is not None:
+            return conservative
     # sigma slightly off zero: a free (unsprung) DOF has lambda = 0 exactly.
-    return _eig(lin.state_matrix(), lin.n_dof, n_want, 1e-3)
+    return _eig(state, lin.n_dof, n_want, 1e-3)
+
+
+#: Relative size of the symmetric part of C (damping) and the skew part of K
+#: (circulatory forces) below which a system is taken as conservative
+#: gyroscopic; the finite-difference noise measured is 5e-9 and 2e-8 (blade),
+#: 8e-6 on K with a stiff hub.
+_SYM_TOL_C, _SYM_TOL_K = 1e-7, 2e-5
+
+
+def _gyroscopic_eig(mass: np.ndarray, state: np.ndarray, n: int, n_want: int
+                    ) -> tuple[np.ndarray, np.ndarray] | None:
+    """Eigen-solution of M q'' + G q' + K q = 0 with G skew and K positive definite.
+
+    Such a system is neutrally stable; with x = (q', q) it reads
+    B x' + A x = 0, B = diag(M, K) positive definite and A = [[G, K], [-K, 0]]
+    skew, so lambda = i omega with omega the real eigenvalues of the
+    Hermitian pencil (i A, B): a Hermitian solver for the lowest ``n_want``
+    only, about twice as fast as the general one (and its growth rates are 0,
+    not noise). Returns None for any other system (damped, circulatory,
+    indefinite K: gyroscopically stabilised or unstable), which then takes
+    the general path.
+    """
+    stiff = -mass @ state[n:, :n]
+    damp = -mass @ state[n:, n:]
+    scale_c = np.linalg.norm(damp)
+    if scale_c > 0 and np.linalg.norm(damp + damp.T) > _SYM_TOL_C * scale_c:
+        return None
+    if np.linalg.norm(stiff - stiff.T) > _SYM_TOL_K * np.linalg.norm(stiff):
+        return None
+    k_sym = 0.5 * (stiff + stiff.T)
+    try:
+        np.linalg.cholesky(k_sym)
+    except np.linalg.LinAlgError:
+        return None
+    g = 0.5 * (damp - damp.T)
+    zero = np.zeros((n, n))
+    a = np.block([[g, k_sym], [-k_sym, zero]])
+    b = np.block([[0.5 * (mass + mass.T), zero], [zero, k_sym]])
+    k = min(n_want + 10, n)
+    with one_blas_thread():
+        omega, vec = scipy.linalg.eigh(1j * a, b, subset_by_index=[n, n + k - 1],
+                                       driver="gvx", check_finite=False)
+    return 1j * omega, vec[n:]
 
 
 def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact") -> Modes:

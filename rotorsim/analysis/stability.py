@@ -9,12 +9,12 @@ from typing import Any
 
 import mujoco
 import numpy as np
-import threadpoolctl
 
 from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import linearise
 from rotorsim.analysis.modal import Modes, modes
 from rotorsim.analysis.search import golden_max
+from rotorsim.blas import one_blas_thread
 
 __all__ = ["GROWTH_THRESHOLD", "Stability", "max_growth", "stability"]
 
@@ -124,7 +124,7 @@ def stability(
     n = max(2, int(math.ceil((b - a) / step_hz)) + 1)
     scan = np.linspace(a, b, n)
     values = np.empty(n)
-    with threadpoolctl.threadpool_limits(1):
+    with one_blas_thread():
         for i, s in enumerate(scan):
             values[i] = growth(float(s))
             if progress:

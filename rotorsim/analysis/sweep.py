@@ -16,11 +16,11 @@ from collections.abc import Callable, Sequence
 
 import mujoco
 import numpy as np
-import threadpoolctl
 
 from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import linearise
 from rotorsim.analysis.modal import Modes, modes
+from rotorsim.blas import one_blas_thread
 
 __all__ = ["default_workers", "local_solver", "progress_bar", "speed_grid", "sweep"]
 
@@ -55,7 +55,7 @@ def _chunk(args: tuple[str, list[float], int]) -> list[Modes]:
     model = mujoco.MjModel.from_xml_string(xml)
     # One BLAS thread per worker: multi-threaded OpenBLAS on a loaded
     # machine is up to 15x slower on these eigen-solves (measured, 2 cores).
-    with threadpoolctl.threadpool_limits(1):
+    with one_blas_thread():
         return _walk(model, speeds, n_modes)
 
 
@@ -86,7 +86,7 @@ def local_solver(xml: str, n_modes: int) -> Callable[[list[float]], list[Modes]]
     model = mujoco.MjModel.from_xml_string(xml)
 
     def solve(speeds: list[float]) -> list[Modes]:
-        with threadpoolctl.threadpool_limits(1):
+        with one_blas_thread():
             return _walk(model, speeds, n_modes)
 
     return solve

@@ -25,10 +25,10 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import threadpoolctl
 
 from rotorsim.analysis.modal import Modes
 from rotorsim.analysis.track import FanDiagram, mac_matrix, track
+from rotorsim.blas import one_blas_thread
 from rotorsim.spec import RotorSpec
 
 __all__ = [
@@ -177,7 +177,7 @@ def blade_fan(rotor: RotorSpec, speeds_hz: Sequence[float], *, method: str = "fe
     speeds = [float(s) for s in speeds_hz]
     solve = solve or solver(rotor, method, n_modes=n_modes)
     # One BLAS thread: many small eigen-solves, several times faster on a loaded machine.
-    with threadpoolctl.threadpool_limits(1):
+    with one_blas_thread():
         if method == "mbs":
             from rotorsim.analysis.sweep import sweep
             from rotorsim.build import to_xml
@@ -262,7 +262,7 @@ def locate_resonances(fan: FanDiagram, *, solve: Solve | None = None, min_share:
     tuple of LocatedResonance
         Sorted by speed, each pair of branches once per speed.
     """
-    with threadpoolctl.threadpool_limits(1):
+    with one_blas_thread():
         return _locate(fan, solve, min_share, tol_hz, band_level)
 
 
