@@ -100,6 +100,8 @@ def cmd_modes(args: argparse.Namespace) -> int:
     if args.json:
         out = {"case": rotor.name, "speed_hz": args.speed, "bodies": rotor.blade.n_bodies,
                "method": args.method}
+        if args.method == "fe":
+            out["elements"] = args.elements
         out.update({"modes": result.to_dict()["modes"]})
         print(json.dumps(out, indent=1))
     else:
