@@ -35,3 +35,13 @@ def test_same_inputs_identical_results():
     np.testing.assert_array_equal(a.eigenvalues, b.eigenvalues)
     np.testing.assert_array_equal(a.shapes, b.shapes)
     assert a.labels == b.labels and a.fingerprint == b.fingerprint
+
+
+def test_fan_does_not_depend_on_worker_count():
+    from rotorsim import fan, load_case
+
+    rotor = load_case("rotor4-soft").with_bodies(3).with_dofs(("flap", "lag"))
+    speeds = np.round(np.arange(3.0, 5.01, 0.25), 6)
+    one = fan(rotor, speeds, n_modes=6, workers=1).to_dict()
+    two = fan(rotor, speeds, n_modes=6, workers=2).to_dict()
+    assert one == two
