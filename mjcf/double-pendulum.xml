@@ -7,17 +7,26 @@
 
   <visual>
     <global offwidth="1280" offheight="720"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/>
   </visual>
 
   <default>
     <default class="blade0/main"/>
   </default>
 
+  <asset>
+    <texture type="skybox" colorspace="auto" name="sky" builtin="gradient" rgb1="0.45 0.6 0.75" rgb2="0.05 0.05 0.1" width="512" height="3072"/>
+    <texture type="2d" colorspace="auto" name="grid" builtin="checker" rgb1="0.25 0.3 0.35" rgb2="0.18 0.22 0.26" width="512" height="512"/>
+    <material name="grid" texture="grid" texrepeat="10 10" reflectance="0.05"/>
+  </asset>
+
   <worldbody>
+    <geom name="floor" size="16 16 0.1" pos="0 0 -4" type="plane" contype="0" conaffinity="0" material="grid"/>
     <light name="sun" pos="0 0 24"/>
     <body name="rotor">
       <inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>
       <joint name="drive" armature="1000000000"/>
+      <geom name="hub" size="8" contype="0" conaffinity="0" rgba="0.7 0.7 0.7 1" density="0"/>
       <frame name="blade0">
         <body name="blade0/seg00">
           <inertial pos="2 0 0" mass="0.5" diaginertia="0.833333 0.833333 1.33333"/>

@@ -7,6 +7,7 @@
 
   <visual>
     <global offwidth="1280" offheight="720"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/>
   </visual>
 
   <default>
@@ -16,7 +17,14 @@
     <default class="blade3/main"/>
   </default>
 
+  <asset>
+    <texture type="skybox" colorspace="auto" name="sky" builtin="gradient" rgb1="0.45 0.6 0.75" rgb2="0.05 0.05 0.1" width="512" height="3072"/>
+    <texture type="2d" colorspace="auto" name="grid" builtin="checker" rgb1="0.25 0.3 0.35" rgb2="0.18 0.22 0.26" width="512" height="512"/>
+    <material name="grid" texture="grid" texrepeat="10 10" reflectance="0.05"/>
+  </asset>
+
   <worldbody>
+    <geom name="floor" size="16 16 0.1" pos="0 0 -4" type="plane" contype="0" conaffinity="0" material="grid"/>
     <light name="sun" pos="0 0 24"/>
     <body name="rotor">
       <inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>
@@ -29,6 +37,7 @@
         <joint name="hub/rx" stiffness="6.02937e+08" axis="1 0 0"/>
         <joint name="hub/ry" stiffness="6.02937e+08" axis="0 1 0"/>
         <joint name="hub/rz" stiffness="1.88414e+09"/>
+        <geom name="hub" size="0.4" contype="0" conaffinity="0" rgba="0.7 0.7 0.7 1" density="0"/>
         <frame name="blade0">
           <body name="blade0/root">
             <inertial pos="0.0625 0 0" mass="3.495" diaginertia="0.0123781 0.00527891 0.0162008"/>

@@ -147,6 +147,30 @@ def _blade_spec(blade: BladeSpec) -> mujoco.MjSpec:
     return spec
 
 
+def _add_scenery(spec: mujoco.MjSpec, rotor: RotorSpec) -> None:
+    """Sky, a ground grid and lighting, so the viewer and videos read well.
+
+    Visual only: the floor has no mass and collides with nothing.
+    """
+    extent = rotor.blade.length + rotor.blade.root_offset
+    spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=[0.45, 0.6, 0.75],
+                     rgb2=[0.05, 0.05, 0.1], width=512, height=3072)
+    spec.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, rgb1=[0.25, 0.3, 0.35],
+                     rgb2=[0.18, 0.22, 0.26], width=512, height=512)
+    grid = spec.add_material(name="grid", texrepeat=[10, 10], reflectance=0.05)
+    grid.textures[int(mujoco.mjtTextureRole.mjTEXROLE_RGB)] = "grid"
+    height = rotor.hub.shaft_offset if rotor.hub is not None else 0.0
+    spec.worldbody.add_geom(
+        name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, material="grid",
+        pos=[0.0, 0.0, -height - 0.5 * extent], size=[2.0 * extent, 2.0 * extent, 0.1],
+        contype=0, conaffinity=0, group=0,
+    )
+    spec.visual.headlight.ambient = [0.35, 0.35, 0.35]
+    spec.visual.headlight.diffuse = [0.6, 0.6, 0.6]
+
+
 def build_spec(rotor: RotorSpec, *, drive_armature: float = DRIVE_ARMATURE) -> mujoco.MjSpec:
     """Build the MuJoCo spec of a rotor.
 
@@ -176,6 +200,7 @@ def build_spec(rotor: RotorSpec, *, drive_armature: float = DRIVE_ARMATURE) -> m
 
     world = spec.worldbody
     world.add_light(name="sun", pos=[0, 0, 3 * spec.stat.extent], dir=[0, 0, -1])
+    _add_scenery(spec, rotor)
     rotor_body = world.add_body(name=names.ROTOR_BODY)
     rotor_body.mass, rotor_body.ipos, rotor_body.inertia = 1.0, [0.0, 0.0, 0.0], [1.0, 1.0, 1.0]
     rotor_body.explicitinertial = True
@@ -217,6 +242,9 @@ def build_spec(rotor: RotorSpec, *, drive_armature: float = DRIVE_ARMATURE) -> m
             )
         parent = hub
 
+    parent.add_geom(name="hub", type=mujoco.mjtGeom.mjGEOM_SPHERE, pos=[0.0, 0.0, height],
+                    size=[max(0.03 * spec.stat.extent, 2.0 * rotor.blade.section.chord), 0, 0],
+                    contype=0, conaffinity=0, density=0.0, rgba=[0.7, 0.7, 0.7, 1])
     blade = _blade_spec(rotor.blade)
     for k in range(rotor.n_blades):
         psi = 2.0 * math.pi * k / rotor.n_blades
