@@ -15,14 +15,42 @@ from rotorsim.analysis.linearise import LinearSystem
 from rotorsim.blas import one_blas_thread
 from rotorsim.build.names import parse_dof
 
-__all__ = ["Modes", "blade_layout_of", "eigen", "modes"]
+__all__ = ["EigenvalueViews", "Modes", "blade_layout_of", "eigen", "modes"]
 
 # Above this state size the lowest modes come from shift-invert Arnoldi.
 _DENSE_LIMIT = 700
 
 
+class EigenvalueViews:
+    """Frequencies, growth rates and damping of an ``eigenvalues`` array.
+
+    Shared by every modal result (MBS, FE, analytic).
+    """
+
+    eigenvalues: np.ndarray
+
+    @property
+    def frequencies_hz(self) -> np.ndarray:
+        """Damped frequencies Im(lambda)/(2 pi) [Hz], rotating frame."""
+        return self.eigenvalues.imag / (2.0 * math.pi)
+
+    @property
+    def growth_rates_per_s(self) -> np.ndarray:
+        """Re(lambda) [1/s]; positive = unstable."""
+        return self.eigenvalues.real.copy()
+
+    @property
+    def damping_ratios(self) -> np.ndarray:
+        """-Re(lambda)/|lambda| [-]."""
+        mag = np.abs(self.eigenvalues)
+        return np.where(mag > 0, -self.eigenvalues.real / np.where(mag > 0, mag, 1), 0.0)
+
+    def __len__(self) -> int:
+        return len(self.eigenvalues)
+
+
 @dataclass(frozen=True)
-class Modes:
+class Modes(EigenvalueViews):
     """Eigenmodes at one rotor speed, ascending in frequency.
 
     Attributes
@@ -59,25 +87,6 @@ class Modes:
     fingerprint: str
     dt: float = 0.0
     extra: dict[str, Any] = field(default_factory=dict, compare=False)
-
-    @property
-    def frequencies_hz(self) -> np.ndarray:
-        """Damped frequencies Im(lambda)/(2 pi) [Hz], rotating frame."""
-        return self.eigenvalues.imag / (2.0 * math.pi)
-
-    @property
-    def growth_rates_per_s(self) -> np.ndarray:
-        """Re(lambda) [1/s]; positive = unstable."""
-        return self.eigenvalues.real.copy()
-
-    @property
-    def damping_ratios(self) -> np.ndarray:
-        """-Re(lambda)/|lambda| [-]."""
-        mag = np.abs(self.eigenvalues)
-        return np.where(mag > 0, -self.eigenvalues.real / np.where(mag > 0, mag, 1), 0.0)
-
-    def __len__(self) -> int:
-        return len(self.eigenvalues)
 
     def shape(self, i: int) -> dict[str, complex]:
         """Mode ``i`` as {DOF name: complex amplitude}."""

@@ -76,6 +76,7 @@ from importlib import resources
 import numpy as np
 import scipy.optimize
 
+from rotorsim.analysis.modal import EigenvalueViews
 from rotorsim.spec import DOF_KINDS, BeamSection, BladeSpec, RotorSpec
 
 __all__ = [
@@ -103,7 +104,7 @@ _KIND_OF = {"u": "axial", "gamma": "lag", "alpha": "torsion", "beta": "flap"}
 
 
 @dataclass(frozen=True)
-class AnalyticModes:
+class AnalyticModes(EigenvalueViews):
     """Eigenvalues of an analytic model at one rotor speed, ascending in frequency.
 
     Attributes
@@ -128,24 +129,6 @@ class AnalyticModes:
     dof_names: tuple[str, ...]
     frame: str = "rotating"
 
-    @property
-    def frequencies_hz(self) -> np.ndarray:
-        """Im(lambda)/(2 pi) [Hz], ascending."""
-        return self.eigenvalues.imag / (2.0 * math.pi)
-
-    @property
-    def growth_rates_per_s(self) -> np.ndarray:
-        """Re(lambda) [1/s]; positive = unstable."""
-        return self.eigenvalues.real.copy()
-
-    @property
-    def damping_ratios(self) -> np.ndarray:
-        """-Re(lambda)/|lambda| [-]."""
-        mag = np.abs(self.eigenvalues)
-        return np.where(mag > 0, -self.eigenvalues.real / np.where(mag > 0, mag, 1.0), 0.0)
-
-    def __len__(self) -> int:
-        return len(self.eigenvalues)
 
 
 def modes_from_matrices(
