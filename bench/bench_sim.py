@@ -60,16 +60,24 @@ def main() -> None:
     print("-" * len(head))
     with tempfile.TemporaryDirectory() as tmp:
         for label, rotor, integ, span, repeat, log_rates in cases:
-            base, sim, _, dt = _run(rotor, span, integ, None, None, repeat)
+            # Interleave the runs with and without a log (best of each), so
+            # that drifts of the machine's speed hit both alike.
+            variants = [("base", None, None)] + [
+                (f"log{i}", Path(tmp) / "bench.mcap", every) for i, every in enumerate(log_rates)]
+            best: dict = {}
+            for _ in range(repeat):
+                for key, out, every in variants:
+                    r = _run(rotor, span, integ, out, every, 1)
+                    if key not in best or r[0] < best[key][0]:
+                        best[key] = r
+            base, sim, _, dt = best["base"]
             print(f"{label:<26} {integ:<10} {dt:>9.3g} {'no log':>14} {sim:>8.3g} "
                   f"{base:>9.3f} {sim / base:>13.4g} {'':>9}")
-            for every in log_rates:
-                wall, sim, n, dt = _run(rotor, span, integ, Path(tmp) / "bench.mcap", every,
-                                        repeat)
+            for i in range(len(log_rates)):
+                wall, sim, n, dt = best[f"log{i}"]
                 interval = f"{n} ({1e3 * n * dt:.3g} ms)"
                 print(f"{label:<26} {integ:<10} {dt:>9.3g} {interval:>14} {sim:>8.3g} "
                       f"{wall:>9.3f} {sim / wall:>13.4g} {100 * (wall / base - 1):>8.1f}%")
-
 
 if __name__ == "__main__":
     main()

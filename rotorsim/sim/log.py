@@ -185,10 +185,12 @@ class LogWriter:
         self._hub = [(n.split("/", 1)[1], i) for n, i in hub_joints]
         self._drive = drive_index
         self._n_blades = n_blades
+        # /tf only feeds Foxglove's 3-D view (replay rebuilds poses from the
+        # joint states): 9 significant digits (nm on a rotor) format faster.
         self._tf_templates = [
             f'{{"timestamp":%s,"parent_frame_id":{json.dumps(p)},'
-            f'"child_frame_id":{json.dumps(c)},"translation":{{"x":%r,"y":%r,"z":%r}},'
-            f'"rotation":{{"x":%r,"y":%r,"z":%r,"w":%r}}}}'
+            f'"child_frame_id":{json.dumps(c)},"translation":{{"x":%.9g,"y":%.9g,"z":%.9g}},'
+            f'"rotation":{{"x":%.9g,"y":%.9g,"z":%.9g,"w":%.9g}}}}'
             for c, p in frames]
         self._seq = 0
         self._closed = False
