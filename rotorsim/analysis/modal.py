@@ -37,13 +37,14 @@ class EigenvalueViews:
     @property
     def growth_rates_per_s(self) -> np.ndarray:
         """Re(lambda) [1/s]; positive = unstable."""
-        return self.eigenvalues.real.copy()
+        return self.eigenvalues.real + 0.0
 
     @property
     def damping_ratios(self) -> np.ndarray:
         """-Re(lambda)/|lambda| [-]."""
         mag = np.abs(self.eigenvalues)
-        return np.where(mag > 0, -self.eigenvalues.real / np.where(mag > 0, mag, 1), 0.0)
+        # + 0.0 turns the -0.0 of neutral modes into 0.0 for printing.
+        return np.where(mag > 0, -self.eigenvalues.real / np.where(mag > 0, mag, 1), 0.0) + 0.0
 
     def __len__(self) -> int:
         return len(self.eigenvalues)
