@@ -104,6 +104,7 @@ class Modes(EigenvalueViews):
                 "family": lab.family,
                 "order": lab.order,
                 "nodal_diameter": lab.nodal_diameter,
+                "whirl": lab.whirl,
                 "shares": {k: round(v, 6) for k, v in lab.shares.items()},
             })
         return {"speed_hz": self.speed_hz, "method": self.method, "modes": out}
@@ -111,12 +112,14 @@ class Modes(EigenvalueViews):
     def table(self) -> str:
         """Readable fixed-width table of the modes."""
         rotor = self.n_blades > 1
-        head = f"{'#':>3}  {'family':<10} {'order':>5} " + (f"{'K':>3} " if rotor else "")
+        head = f"{'#':>3}  {'family':<10} {'order':>5} " + (f"{'K':>3} {'whirl':<5} "
+                                                             if rotor else "")
         head += f"{'freq [Hz]':>12} {'damping':>10} {'growth [1/s]':>13}  shares"
         lines = [head, "-" * len(head)]
         for i, lab in enumerate(self.labels):
             nd = "-" if lab.nodal_diameter is None else str(lab.nodal_diameter)
-            k = f"{nd:>3} " if rotor else ""
+            wh = {"progressive": "prog", "regressive": "regr"}.get(lab.whirl or "", "")
+            k = f"{nd:>3} {wh:<5} " if rotor else ""
             sh = " ".join(f"{n[:3]}={v:.2f}" for n, v in lab.shares.items() if v >= 0.005)
             lines.append(
                 f"{i + 1:>3}  {lab.family:<10} {lab.order:>5} {k}{self.frequencies_hz[i]:>12.4f} "
