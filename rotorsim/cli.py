@@ -293,9 +293,15 @@ def _sim_commands(sub: Any) -> None:
     register(sub)
 
 
-# Subsystems with their own argument sets register their subcommands here.
-_EXTRA_COMMANDS: list[Callable[[Any], None]] = [_sim_commands]
-_EXTRA_COMMANDS.append(lambda sub: __import__("rotorsim.validate", fromlist=["_"]).register(sub))
+def _validate_command(sub: Any) -> None:
+    from rotorsim.validate import register
+
+    register(sub)
+
+
+# Subsystems with their own argument sets register their subcommands here
+# (imported when the parser is built, so `import rotorsim.cli` stays light).
+_EXTRA_COMMANDS: list[Callable[[Any], None]] = [_sim_commands, _validate_command]
 
 
 def main(argv: Sequence[str] | None = None) -> int:
