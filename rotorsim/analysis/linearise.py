@@ -84,8 +84,16 @@ class LinearSystem:
         return len(self.dof_names)
 
     def accel_jacobian(self) -> np.ndarray:
-        """d(qacc)/dq [1/s^2] of the retained DOFs (for warm-started equilibria)."""
-        return self.state_matrix()[self.n_dof:, : self.n_dof]
+        """d(qacc)/dq [1/s^2] of the retained DOFs (for warm-started equilibria).
+
+        The block of :meth:`state_matrix`, taken without assembling the whole
+        2n x 2n matrix (sweeps call this once per speed).
+        """
+        n = self.n_dof
+        if self.transition is not None:
+            return self.transition[n:, :n] / self.dt
+        assert self.stiffness is not None
+        return -np.linalg.solve(self.mass, self.stiffness)
 
     def state_matrix(self) -> np.ndarray:
         """Continuous first-order matrix dx/dt = S x in the state (q, v).
