@@ -19,11 +19,12 @@ import scipy.linalg
 
 from rotorsim.build import fingerprint
 from rotorsim.build.names import DRIVE_JOINT
+from rotorsim.errors import AnalysisError
 
 __all__ = ["Equilibrium", "EquilibriumError", "drive_dof", "equilibrium", "state_data"]
 
 
-class EquilibriumError(RuntimeError):
+class EquilibriumError(AnalysisError):
     """Newton's method did not reach the spun-up equilibrium."""
 
 
