@@ -6,13 +6,25 @@ import argparse
 import dataclasses
 import json
 import math
+import os
+import re
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from rotorsim.cases import case_names, load_case
-from rotorsim.cliargs import add_model_options, count, number, rotor_from_args
+from rotorsim.cliargs import (
+    add_model_options,
+    atomic_output,
+    count,
+    number,
+    rotor_from_args,
+    save_figure,
+)
+from rotorsim.errors import AnalysisError
 from rotorsim.spec import RotorSpec, SpecError
 
 __all__ = ["main"]
@@ -23,10 +35,18 @@ class CliError(Exception):
 
 
 def _write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(path)
+    """Write ``text`` to ``path`` through a temporary file: all of it or nothing.
+
+    Raises
+    ------
+    CliError
+        One line naming ``path`` when it cannot be written.
+    """
+    try:
+        with atomic_output(path) as tmp:
+            tmp.write_text(text)
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
 
 
 def cmd_build(args: argparse.Namespace) -> int:
@@ -88,9 +108,11 @@ def _mode_plots(args: argparse.Namespace, rotor: RotorSpec, result: Any) -> None
 
 
 def _save(fig: Any, path: str) -> None:
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(target, dpi=150, bbox_inches="tight")
+    """Save a figure to ``path`` (150 dpi) atomically; :class:`CliError` if it cannot be."""
+    try:
+        save_figure(fig, path, dpi=150)
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
 
 
 def cmd_modes(args: argparse.Namespace) -> int:
@@ -102,7 +124,11 @@ def cmd_modes(args: argparse.Namespace) -> int:
                "method": args.method}
         if args.method == "fe":
             out["elements"] = args.elements
-        out.update({"modes": result.to_dict()["modes"]})
+        summary = result.to_dict()
+        out["modes"] = summary["modes"]
+        for key in ("aperiodic", "n_aperiodic", "solver", "solver_notes", "unstable"):
+            if key in summary:
+                out[key] = summary[key]
         print(json.dumps(out, indent=1))
     else:
         disc = f"{args.elements} elements" if args.method == "fe" else \
@@ -111,10 +137,13 @@ def cmd_modes(args: argparse.Namespace) -> int:
               f"n = {args.speed:g} Hz, method {args.method}"
               + (f" ({args.linearisation})" if args.method == "mbs" else ""))
         print(result.table())
+    for w in getattr(result, "warnings", lambda: [])():
+        print(f"rotorsim: warning: {w}", file=sys.stderr)
     return 0
 
 
 def _range(text: str, name: str) -> tuple[float, ...]:
+    """Speeds [Hz] separated by ':' (``A:B`` or ``START:STOP:STEP``), finite and non-negative."""
     parts = text.split(":")
     try:
         values = tuple(float(p) for p in parts)
@@ -122,6 +151,9 @@ def _range(text: str, name: str) -> tuple[float, ...]:
         raise CliError(f"{name} must be numbers separated by ':', got {text!r}") from None
     if not all(math.isfinite(v) for v in values):
         raise CliError(f"{name} must be finite, got {text!r}")
+    negative = [v for v in values if v < 0]
+    if negative:
+        raise CliError(f"{name} must be non-negative, got {negative[0]:g} in {text!r}")
     return values
 
 
@@ -136,6 +168,9 @@ def cmd_fan(args: argparse.Namespace) -> int:
     speeds = speed_grid(*parts)
     result = fan(rotor, speeds, n_modes=args.modes, workers=args.workers,
                  progress=not args.quiet)
+    for f in result.failed:
+        print(f"rotorsim: warning: speed {f.speed_hz:g} Hz left out of the fan: {f.error}",
+              file=sys.stderr)
     resonances = ()
     if args.resonances:
         from rotorsim.analysis.fan import fan_resonances
@@ -155,11 +190,13 @@ def cmd_fan(args: argparse.Namespace) -> int:
             if name not in names:
                 raise CliError(f"--branch {name!r}: no such branch (have: {', '.join(names)})")
         for name in dict.fromkeys(wanted):
-            fig, _ = plot_shares(result, names.index(name))
+            fig, _ = plot_shares(result, names.index(name), resonances=resonances)
             target = Path(args.shares_plot)
             if len(set(wanted)) > 1:
                 target = target.with_name(f"{target.stem}-{name.replace(' ', '_')}{target.suffix}")
             _save(fig, str(target))
+            # Several branches give several files, not the name asked for: say which.
+            print(f"wrote {target} (shares of {name})", file=sys.stderr)
     if args.plot:
         fig, _ = result.plot(fmax=args.fmax)
         _save(fig, args.plot)
@@ -188,8 +225,8 @@ def cmd_stability(args: argparse.Namespace) -> int:
 
     rotor = rotor_from_args(args)
     parts = _range(args.range, "--range")
-    if len(parts) != 2:
-        raise CliError(f"--range must be A:B, got {args.range!r}")
+    if len(parts) != 2 or parts[0] < 0 or parts[1] <= parts[0]:
+        raise CliError(f"--range must be A:B with 0 <= A < B, got {args.range!r}")
     bar = None if args.quiet or args.json else progress_bar(1, "scan")
 
     def progress(done: int, total: int) -> None:
@@ -198,18 +235,29 @@ def cmd_stability(args: argparse.Namespace) -> int:
 
     result = stability(build_model(rotor), (parts[0], parts[1]), case=rotor.name,
                        step_hz=args.step, n_modes=args.modes, progress=progress)
+    for w in result.warnings:
+        print(f"rotorsim: warning: {w}", file=sys.stderr)
     if args.json:
         print(json.dumps(result.to_dict(), indent=1))
         return 0
-    def fmt(v: float | None, unit: str) -> str:
-        return "none in range" if v is None else f"{v:.3f} {unit}"
 
-    print(f"{rotor.name}: speeds {parts[0]:g}-{parts[1]:g} Hz")
-    print(f"  onset of instability   {fmt(result.onset_hz, 'Hz')}")
-    print(f"  end of unstable band   {fmt(result.band_end_hz, 'Hz')}")
-    peak = result.peak_growth_rate_per_s
-    print(f"  peak growth rate       {fmt(peak, '1/s')}"
-          + ("" if peak is None else f" at {result.peak_speed_hz:.3f} Hz"))
+    print(f"{rotor.name}: speeds {parts[0]:g}-{parts[1]:g} Hz, least stable eigenvalue of "
+          "the whole system")
+    if not result.bands:
+        solved = result.scan_growth[np.isfinite(result.scan_growth)]
+        if not solved.size:
+            raise CliError(f"stability of {rotor.name}: the analysis failed at every scan speed, "
+                           f"e.g. {result.failed[0][0]:g} Hz: {result.failed[0][1]}")
+        state = "stable" if not result.failed else "stable at every speed that was solved"
+        print(f"  {state}: no unstable band in range (largest growth rate "
+              f"{solved.max():+.3e} 1/s)")
+    for k, band in enumerate(result.bands, 1):
+        onset = ("unstable from the range start" if band.open_start
+                 else f"onset {band.onset_hz:.3f} Hz")
+        end = "to the range end" if band.end_hz is None else f"end {band.end_hz:.3f} Hz"
+        freq = "" if band.frequency_hz is None else f" at {band.frequency_hz:.3f} Hz"
+        print(f"  band {k}: {onset}, {end}; peak growth {band.peak_growth_per_s:+.3f} 1/s "
+              f"at n = {band.peak_speed_hz:.3f} Hz; unstable mode {band.mode}{freq}")
     return 0
 
 
@@ -304,20 +352,108 @@ def _validate_command(sub: Any) -> None:
 _EXTRA_COMMANDS: list[Callable[[Any], None]] = [_sim_commands, _validate_command]
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Run the CLI; returns the exit status."""
+# A value that starts with '-' and a digit or '.': -1:1:0.5, -1,2, -.5, -1e3, -inf.
+_DASH_VALUE = re.compile(r"-(\.?\d|inf|nan)", re.IGNORECASE)
+
+
+def _dash_values(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
+    """``--speeds -1:1:0.5`` as ``--speeds=-1:1:0.5``, so such values reach our own checks.
+
+    argparse reads a token starting with '-' as an option unless it is a
+    plain negative number, and fails with "expected one argument" for
+    ranges and windows such as ``-1:1:0.5``, naming neither field nor value.
+    Only options of the chosen subcommand that take one value are joined.
+    """
+    subs = next((a.choices for a in parser._actions  # noqa: SLF001 - no public accessor
+                 if isinstance(a, argparse._SubParsersAction)), {})  # noqa: SLF001
+    out: list[str] = []
+    takes_value: set[str] = set()
+    i = 0
+    while i < len(argv):
+        tok = argv[i]
+        if tok == "--":
+            return out + argv[i:]
+        if not takes_value and tok in subs:
+            takes_value = {o for a in subs[tok]._actions  # noqa: SLF001
+                           if a.nargs is None for o in a.option_strings}
+        elif tok in takes_value and i + 1 < len(argv):
+            value = argv[i + 1]
+            if _DASH_VALUE.match(value):
+                # -oVALUE for a short option: argparse would keep the '=' of -o=VALUE.
+                out.append(f"{tok}={value}" if tok.startswith("--") else tok + value)
+            else:
+                out += [tok, value]
+            i += 2
+            continue
+        out.append(tok)
+        i += 1
+    return out
+
+
+def _one_line(exc: BaseException) -> str:
+    """The message of ``exc`` on one line (an ``OSError`` as 'FILE: reason')."""
+    if isinstance(exc, OSError) and exc.filename is not None and exc.strerror:
+        text = f"{exc.filename}: {exc.strerror}"
+    else:
+        text = str(exc) or type(exc).__name__
+    return "; ".join(line.strip() for line in text.splitlines() if line.strip())
+
+
+def _stdout_to_devnull() -> None:
+    """Point the stdout descriptor at /dev/null after the reader went away.
+
+    Python flushes ``sys.stdout`` once more at exit; without this that
+    flush fails too and prints "Exception ignored ... BrokenPipeError".
+    """
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):
+        return  # not a real file (captured output): nothing flushes it at exit
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fd)
+    os.close(devnull)
+
+
+def _run(argv: Sequence[str] | None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_dash_values(parser, list(sys.argv[1:] if argv is None else argv)))
     if getattr(args, "speed", None) is not None and args.speed < 0:
         parser.error(f"--speed must be non-negative, got {args.speed}")
     try:
         return int(args.func(args) or 0)
-    except (SpecError, CliError, ValueError, FileNotFoundError) as exc:
-        print(f"rotorsim: error: {exc}", file=sys.stderr)
+    except BrokenPipeError:
+        raise  # stdout closed: handled quietly by main, not a user error
+    except (SpecError, CliError, AnalysisError, ValueError, OSError) as exc:
+        print(f"rotorsim: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("rotorsim: interrupted", file=sys.stderr)
         return 130
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI; returns the exit status.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Arguments without the program name (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        0 on success; 2 for bad input, an unwritable output or an analysis
+        that cannot give a sure answer (one line on stderr, nothing
+        half-written left behind); 130 when interrupted; 1, silently, when
+        the reader of stdout went away (``rotorsim info LOG | head``).
+    """
+    try:
+        status = _run(argv)
+        sys.stdout.flush()  # now, not at exit, so that a closed pipe is caught here
+    except BrokenPipeError:
+        _stdout_to_devnull()
+        return 1
+    return status
 
 
 if __name__ == "__main__":

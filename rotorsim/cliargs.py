@@ -1,15 +1,26 @@
-"""Argument types and options shared by every CLI subcommand."""
+"""Argument types, options and output writers shared by every CLI subcommand."""
 
 from __future__ import annotations
 
 import argparse
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager, suppress
+from pathlib import Path
+from typing import Any
 
 from rotorsim.cases import load_case
 from rotorsim.spec import RotorSpec
 
-__all__ = ["add_model_options", "count", "number", "rotor_from_args"]
+__all__ = [
+    "add_model_options",
+    "atomic_output",
+    "count",
+    "number",
+    "output_error",
+    "rotor_from_args",
+    "save_figure",
+]
 
 
 def number(name: str, *, sign: str = "any") -> Callable[[str], float]:
@@ -57,3 +68,76 @@ def rotor_from_args(args: argparse.Namespace) -> RotorSpec:
     if getattr(args, "dofs", None):
         rotor = rotor.with_dofs(tuple(d.strip() for d in args.dofs.split(",") if d.strip()))
     return rotor
+
+
+def output_error(path: str | Path, exc: OSError) -> str:
+    """One line saying why the output file ``path`` cannot be written.
+
+    Names the path the user gave, not the temporary file or parent folder
+    the ``OSError`` is about; a parent that is a file is named as such
+    (``mkdir`` reports it as "File exists", which explains nothing).
+    """
+    reason = exc.strerror or str(exc)
+    if isinstance(exc, (FileExistsError, NotADirectoryError)):
+        for parent in Path(path).parents:
+            if parent.exists():
+                if not parent.is_dir():
+                    reason = f"{str(parent)!r} is not a directory"
+                break
+    return f"cannot write {str(path)!r}: {reason}"
+
+
+@contextmanager
+def atomic_output(path: str | Path) -> Iterator[Path]:
+    """A temporary path beside ``path``, moved onto ``path`` when the block succeeds.
+
+    Parent folders are created. On any failure the temporary file is
+    removed, so nothing half-written is left behind.
+
+    Raises
+    ------
+    ValueError
+        One line naming ``path``, when it cannot be written (an ``OSError``).
+    """
+    target = Path(path)
+    if not target.name or target.name in (".", ".."):
+        raise ValueError(f"cannot write {str(path)!r}: not a file name")
+    tmp = target.with_name(target.name + ".tmp")
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        yield tmp
+        tmp.replace(target)
+    except BaseException as exc:
+        with suppress(OSError):
+            tmp.unlink()
+        if isinstance(exc, OSError):
+            raise ValueError(output_error(path, exc)) from None
+        raise
+
+
+def save_figure(fig: Any, path: str | Path, *, dpi: int = 150) -> None:
+    """Save a matplotlib figure atomically; the suffix of ``path`` picks the format.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or pathlib.Path
+        Output file (no suffix: matplotlib's default format, PNG).
+    dpi : int
+        Resolution [dots per inch].
+
+    Raises
+    ------
+    ValueError
+        One line naming ``path``: an unknown format or an unwritable path.
+    """
+    import matplotlib
+
+    fmt = Path(path).suffix[1:].lower() or matplotlib.rcParams["savefig.format"]
+    if fmt not in fig.canvas.get_supported_filetypes():
+        raise ValueError(f"cannot write {str(path)!r}: unknown image format {fmt!r} "
+                         f"(use .png, .pdf, .svg, ...)")
+    with atomic_output(path) as tmp:
+        # The format is given because the temporary name ends in ".tmp".
+        fig.savefig(tmp, format=fmt, dpi=dpi, bbox_inches="tight")

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 import sys
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import MISSING, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -219,7 +219,10 @@ class BladeSpec:
             raise SpecError(f"blade.n_bodies must be an integer, got {self.n_bodies!r}")
         if self.n_bodies < 1:
             raise SpecError(f"blade.n_bodies must be at least 1, got {self.n_bodies!r}")
-        dofs = tuple(self.dofs) if not isinstance(self.dofs, str) else (self.dofs,)
+        dofs = (self.dofs,) if isinstance(self.dofs, str) else self.dofs
+        if not isinstance(dofs, (list, tuple)) or not all(isinstance(d, str) for d in dofs):
+            raise SpecError(f"blade.dofs must be a list of DOF names, got {self.dofs!r}")
+        dofs = tuple(dofs)
         if not dofs:
             raise SpecError("blade.dofs must name at least one DOF, got []")
         for dof in dofs:
@@ -356,6 +359,8 @@ class RotorSpec:
             raise SpecError(f"rotor.hub must be a HubSpec or absent, got {self.hub!r}")
         if not isinstance(self.name, str) or not self.name:
             raise SpecError(f"rotor.name must be a non-empty string, got {self.name!r}")
+        if not isinstance(self.description, str):
+            raise SpecError(f"rotor.description must be a string, got {self.description!r}")
 
     def rigid_inertia(self) -> tuple[float, tuple[float, float, float]]:
         """Mass [kg] and inertia diagonal [kg m^2] of the rigid rotor about the hub node.
@@ -463,59 +468,68 @@ _SECTION_RECT_KEYS = {
 }
 
 
-def _section_from_dict(d: dict[str, Any]) -> BeamSection:
-    if not isinstance(d, dict):
-        raise SpecError(f"blade.section must be a table, got {d!r}")
-    keys = set(d)
-    if "youngs_modulus" in keys:
-        extra = keys - _SECTION_RECT_KEYS - {"poisson"}
-        if extra:
-            raise SpecError(f"blade.section: unknown keys for a rectangle: {sorted(extra)}")
-        missing = _SECTION_RECT_KEYS - keys
-        if missing:
-            raise SpecError(f"blade.section: missing keys for a rectangle: {sorted(missing)}")
-        return BeamSection.rectangle(**{k: d[k] for k in _SECTION_RECT_KEYS})
-    known = {f.name for f in fields(BeamSection)}
-    extra = keys - known
+def _table(name: str, value: Any) -> dict[str, Any]:
+    if not isinstance(value, dict):
+        raise SpecError(f"{name} must be a table, got {value!r}")
+    return dict(value)
+
+
+def _check_keys(name: str, table: dict[str, Any], known: set[str], required: set[str]) -> None:
+    """Refuse unknown and missing keys of a table, naming the table and the keys.
+
+    Checked here because the dataclass constructors' ``TypeError`` would
+    name the Python class and argument, not the TOML table and key.
+    """
+    extra, missing = sorted(set(table) - known), sorted(required - set(table))
     if extra:
-        raise SpecError(f"blade.section: unknown keys {sorted(extra)}")
-    try:
-        return BeamSection(**d)
-    except TypeError as exc:
-        raise SpecError(f"blade.section: {exc}") from None
+        raise SpecError(f"{name}: unknown keys {extra}")
+    if missing:
+        raise SpecError(f"{name}: missing key {missing[0]!r}" if len(missing) == 1
+                        else f"{name}: missing keys {missing}")
+
+
+def _fields(cls: type) -> tuple[set[str], set[str]]:
+    """All field names of a dataclass, and those without a default."""
+    return ({f.name for f in fields(cls)},
+            {f.name for f in fields(cls) if f.default is MISSING and f.default_factory is MISSING})
+
+
+def _section_from_dict(d: Any) -> BeamSection:
+    d = _table("blade.section", d)
+    if "youngs_modulus" in d:
+        _check_keys("blade.section (rectangle)", d, _SECTION_RECT_KEYS | {"poisson"},
+                    _SECTION_RECT_KEYS)
+        return BeamSection.rectangle(**{k: d[k] for k in _SECTION_RECT_KEYS})
+    _check_keys("blade.section", d, *_fields(BeamSection))
+    return BeamSection(**d)
 
 
 def rotor_from_dict(d: dict[str, Any]) -> RotorSpec:
-    """Build a :class:`RotorSpec` from its plain-dict (TOML) form."""
-    if not isinstance(d, dict):
-        raise SpecError(f"rotor description must be a table, got {d!r}")
-    extra = set(d) - {"name", "description", "n_blades", "blade", "hub"}
-    if extra:
-        raise SpecError(f"rotor: unknown keys {sorted(extra)}")
+    """Build a :class:`RotorSpec` from its plain-dict (TOML) form.
+
+    Raises
+    ------
+    SpecError
+        Naming the table and the key: an unknown or missing key, a table
+        that is not a table, an invalid value.
+    """
+    d = _table("rotor description", d)
     if "blade" not in d:
         raise SpecError("rotor: missing [blade] table")
-    bd = dict(d["blade"])
+    _check_keys("rotor", d, *_fields(RotorSpec))
+    bd = _table("blade", d["blade"])
     if "section" not in bd:
         raise SpecError("blade: missing [blade.section] table")
     section = _section_from_dict(bd.pop("section"))
-    blade_keys = {f.name for f in fields(BladeSpec)} - {"section"}
-    extra = set(bd) - blade_keys
-    if extra:
-        raise SpecError(f"blade: unknown keys {sorted(extra)}")
-    if "length" not in bd:
-        raise SpecError("blade.length is missing")
-    if "dofs" in bd:
-        bd["dofs"] = tuple(bd["dofs"]) if not isinstance(bd["dofs"], str) else (bd["dofs"],)
+    known, required = _fields(BladeSpec)
+    _check_keys("blade", bd, known - {"section"}, required - {"section"})
+    bd.update({k: tuple(v) for k, v in bd.items() if isinstance(v, list)})  # TOML arrays
     blade = BladeSpec(section=section, **bd)
     hub = None
     if "hub" in d:
-        hd = dict(d["hub"])
-        extra = set(hd) - {f.name for f in fields(HubSpec)}
-        if extra:
-            raise SpecError(f"hub: unknown keys {sorted(extra)}")
-        for k in ("frequencies", "stiffness", "inertia", "damping"):
-            if k in hd:
-                hd[k] = tuple(hd[k]) if isinstance(hd[k], list) else hd[k]
+        hd = _table("hub", d["hub"])
+        _check_keys("hub", hd, *_fields(HubSpec))
+        hd.update({k: tuple(v) for k, v in hd.items() if isinstance(v, list)})
         hub = HubSpec(**hd)
     kwargs = {k: d[k] for k in ("name", "description", "n_blades") if k in d}
     return RotorSpec(blade=blade, hub=hub, **kwargs)

@@ -76,10 +76,12 @@ def test_soft_hub_fan_coalesces_and_one_goes_unstable(soft_fan):
 
 def test_soft_hub_stability_band_32_bodies():
     model = build_model(load_case("rotor4-soft"))
-    res = stability(model, (4.0, 5.0), step_hz=0.25, case="rotor4-soft")
+    # Bisection to 4e-3 Hz is enough for the 0.02 Hz asserted: each speed costs a
+    # dense solve of the whole 1036-state spectrum (about 2 s).
+    res = stability(model, (4.0, 5.0), step_hz=0.25, tol_hz=4e-3, case="rotor4-soft")
     # The paper: coalescence "at around 4.5 Hz".
     assert res.onset_hz == pytest.approx(4.48, rel=0, abs=0.02)
-    end = stability(model, (6.5, 7.0), step_hz=0.25, case="rotor4-soft")
+    end = stability(model, (6.5, 7.0), step_hz=0.25, tol_hz=4e-3, case="rotor4-soft")
     assert end.onset_hz is None or end.onset_hz == pytest.approx(6.5, rel=0, abs=1e-9)
     assert end.band_end_hz == pytest.approx(6.73, rel=0, abs=0.02)
 
@@ -105,9 +107,14 @@ def test_stability_cli_json(capsys):
                "--range", "4:6", "--step", "0.5", "--json"])
     assert rc == 0
     out = json.loads(capsys.readouterr().out)
-    assert set(out) == {"case", "onset_hz", "band_end_hz", "peak_growth_rate_per_s",
-                        "peak_speed_hz"}
+    # The published keys stay; `bands` lists every band (the first is the one above).
+    assert set(out) >= {"case", "onset_hz", "band_end_hz", "peak_growth_rate_per_s",
+                        "peak_speed_hz", "bands"}
     assert 4.0 < out["onset_hz"] < 6.0 and out["peak_growth_rate_per_s"] > 0
+    first = out["bands"][0]
+    assert set(first) >= {"onset_hz", "end_hz", "peak_growth_per_s", "peak_speed_hz", "mode"}
+    assert first["onset_hz"] == out["onset_hz"] and first["end_hz"] == out["band_end_hz"]
+    assert "K1" in first["mode"]
 
 
 def test_single_blade_gyroscopic_resonances():

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import importlib
 import json
-import shutil
 
 import numpy as np
 import pytest
@@ -318,8 +317,15 @@ def test_plot_and_video(unstable, tmp_path, monkeypatch):
         assert im.size == (160, 120) and im.n_frames == 6
 
 
-@pytest.mark.skipif(shutil.which("ffmpeg") is None, reason="no ffmpeg")
 def test_video_mp4(unstable, tmp_path):
+    # ffmpeg: the system's or imageio-ffmpeg's (a dependency), so this runs in CI.
+    assert replay_mod.find_ffmpeg() is not None
     rr = replay(unstable[1])
-    out = rr.video(tmp_path / "v.mp4", fps=10, width=160, height=120, start_s=3.0, end_s=3.3)
-    assert out.stat().st_size > 0
+    try:
+        out = rr.video(tmp_path / "v.mp4", fps=10, width=160, height=120, start_s=3.0,
+                       end_s=3.3)
+    except ValueError as exc:
+        if "OpenGL" in str(exc) or "renderer" in str(exc):
+            pytest.skip(f"no offscreen OpenGL here: {exc}")
+        raise
+    assert out.stat().st_size > 0 and out.read_bytes()[4:8] == b"ftyp"

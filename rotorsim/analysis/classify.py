@@ -20,6 +20,10 @@ whichever produced the mode:
 - **order** counts modes of one (family, K) class upward in frequency; a
   class with 0 < K < N/2 holds two modes per order (the cosine and sine, or
   progressive and regressive, pair).
+- **whirl** only for 0 < K < N/2 (:func:`has_whirl`) and a turning rotor:
+  at n = 0 the cyclic pairs are degenerate and any combination of the
+  progressive and the regressive wave is a mode as well, so no direction is
+  distinguished.
 """
 
 from __future__ import annotations
@@ -29,7 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-__all__ = ["FAMILY_OF_KIND", "KINDS", "ModeLabel", "label_modes", "nodal_diameter"]
+__all__ = ["FAMILY_OF_KIND", "KINDS", "ModeLabel", "has_whirl", "label_modes",
+           "nodal_diameter"]
 
 HUB_KINETIC_MIN = 0.5
 KINDS: tuple[str, ...] = ("axial", "torsion", "flap", "lag", "hub")
@@ -54,7 +59,8 @@ class ModeLabel:
     whirl : str or None
         For 0 < K < N/2: ``"progressive"`` when the blade-to-blade wave
         travels with the rotation (in the rotating frame), ``"regressive"``
-        when against it; None for standing waves, K = 0, K = N/2, one blade.
+        when against it; None for standing waves, K = 0, K = N/2, one blade,
+        and at rotor speed 0 (see :func:`label_modes`).
     """
 
     family: str
@@ -85,6 +91,15 @@ def nodal_diameter(blade_vectors: np.ndarray, weights: np.ndarray) -> int:
     return int(np.argmax(folded))
 
 
+def has_whirl(k: int | None, n_blades: int) -> bool:
+    """Whether a nodal-diameter-``k`` class can have a whirl: 0 < k < N/2.
+
+    K = 0 moves all blades in phase and K = N/2 alternates them: both are
+    standing waves, the same wave travelling either way.
+    """
+    return k is not None and 0 < 2 * k < n_blades
+
+
 def whirl(blade_vectors: np.ndarray, weights: np.ndarray, k: int,
           min_ratio: float = 2.0) -> str | None:
     """Travel direction of a nodal-diameter-``k`` mode with time factor exp(+i w t).
@@ -94,9 +109,26 @@ def whirl(blade_vectors: np.ndarray, weights: np.ndarray, k: int,
     at index N - k; one travelling against it at index k. The mode is a
     standing wave (None) unless one side has ``min_ratio`` times the other's
     power.
+
+    Parameters
+    ----------
+    blade_vectors : numpy.ndarray
+        Complex (n_blades, n_blade_dofs): each blade's part of the mode.
+    weights : numpy.ndarray
+        Positive (n_blade_dofs,) weights of an energy-like norm.
+    k : int
+        The mode's nodal diameter (folded, 0 .. N/2).
+    min_ratio : float
+        Power ratio [-] one direction needs over the other.
+
+    Returns
+    -------
+    str or None
+        ``"progressive"``, ``"regressive"``, or None (standing wave, or a
+        class without whirl: see :func:`has_whirl`).
     """
     n = blade_vectors.shape[0]
-    if k <= 0 or 2 * k >= n:
+    if not has_whirl(k, n):
         return None
     norms = np.einsum("kd,d,kd->k", blade_vectors.conj(), weights, blade_vectors).real
     ref = blade_vectors[int(np.argmax(norms))]
@@ -114,9 +146,7 @@ def whirl(blade_vectors: np.ndarray, weights: np.ndarray, k: int,
 
 def pair_multiplicity(k: int | None, n_blades: int) -> int:
     """Modes per order in a class of nodal diameter ``k`` (1 or 2)."""
-    if k is None or k == 0 or 2 * k == n_blades:
-        return 1
-    return 2
+    return 2 if has_whirl(k, n_blades) else 1
 
 
 def label_modes(
@@ -125,6 +155,8 @@ def label_modes(
     blade_vectors: np.ndarray | None,
     weights: np.ndarray | None,
     hub_kinetic: np.ndarray | None = None,
+    *,
+    speed_hz: float | None = None,
 ) -> list[ModeLabel]:
     """Label modes given in ascending frequency.
 
@@ -141,6 +173,16 @@ def label_modes(
     hub_kinetic : numpy.ndarray or None
         (m,) rigid-hub kinetic-energy share; None treats it as 1 (strain
         energy alone decides).
+    speed_hz : float or None
+        Rotor speed [Hz] the modes belong to. At 0 no mode gets a whirl: the
+        degenerate cyclic pairs of a rotor at rest are as well standing as
+        travelling waves, and the travelling basis :func:`symmetry_adapt`
+        picks is arbitrary. None (unknown) labels whirl from the shapes alone.
+
+    Returns
+    -------
+    list of ModeLabel
+        One label per mode, in the order given.
     """
     m = len(frequencies_hz)
     n_blades = 1 if blade_vectors is None else blade_vectors.shape[1]
@@ -157,7 +199,8 @@ def label_modes(
         if n_blades > 1 and blade_vectors is not None and weights is not None:
             kd = nodal_diameter(blade_vectors[i], weights)
         wh = None
-        if kd is not None and blade_vectors is not None and weights is not None:
+        if (kd is not None and blade_vectors is not None and weights is not None
+                and speed_hz != 0.0):
             wh = whirl(blade_vectors[i], weights, kd)
         rank = counts.get((family, kd), 0)
         counts[(family, kd)] = rank + 1

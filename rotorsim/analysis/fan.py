@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 
 from rotorsim.analysis.resonance import Resonance, find_resonances
-from rotorsim.analysis.sweep import local_solver, sweep
+from rotorsim.analysis.sweep import FailedSpeed, local_solver, sweep
 from rotorsim.analysis.track import FanDiagram, track
 from rotorsim.build import to_xml
+from rotorsim.errors import AnalysisError
 from rotorsim.spec import RotorSpec
 
 __all__ = ["fan", "fan_resonances"]
@@ -42,9 +44,16 @@ def fan(
     xml = to_xml(rotor)
     solved = n_modes + max(4, n_modes // 4)
     results = sweep(xml, speeds_hz, n_modes=solved, workers=workers, progress=progress)
+    failed = [r for r in results if isinstance(r, FailedSpeed)]
+    good = [(float(s), r) for s, r in zip(speeds_hz, results, strict=True)
+            if not isinstance(r, FailedSpeed)]
+    if not good:
+        raise AnalysisError(f"fan of {rotor.name}: every speed failed, e.g. "
+                            f"{failed[0].speed_hz:g} Hz: {failed[0].error}")
     solve = local_solver(xml, solved)
-    return track(rotor.name, speeds_hz, results, n_branches=n_modes, solve=solve,
-                 max_refine=max_refine)
+    diagram = track(rotor.name, [s for s, _ in good], [r for _, r in good],
+                    n_branches=n_modes, solve=solve, max_refine=max_refine)
+    return dataclasses.replace(diagram, failed=tuple(failed))
 
 
 def fan_resonances(rotor: RotorSpec, diagram: FanDiagram, *, tol_hz: float = 1e-3

@@ -2,24 +2,36 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import scipy.linalg
-import scipy.sparse.linalg
 
 from rotorsim.analysis.classify import KINDS, ModeLabel, label_modes, symmetry_adapt
+from rotorsim.analysis.eigsolve import (
+    DENSE_LIMIT,
+    GROWTH_THRESHOLD,
+    NOISE_GROWTH,
+    REAL_TOL,
+    EigenSolution,
+    gyroscopic,
+    is_oscillatory,
+    lowest_modes,
+)
 from rotorsim.analysis.linearise import LinearSystem
-from rotorsim.blas import one_blas_thread
 from rotorsim.build.names import parse_dof
 
-__all__ = ["EigenvalueViews", "Modes", "blade_layout_of", "eigen", "modes"]
-
-# Above this state size the lowest modes come from shift-invert Arnoldi.
-_DENSE_LIMIT = 700
-
+__all__ = [
+    "EigenvalueViews",
+    "Modes",
+    "blade_layout_of",
+    "describe_label",
+    "eigen",
+    "label_eigenpairs",
+    "modes",
+]
 
 class EigenvalueViews:
     """Frequencies, growth rates and damping of an ``eigenvalues`` array.
@@ -76,6 +88,21 @@ class Modes(EigenvalueViews):
         Fingerprint of the model.
     dt : float
         Step [s] of the differentiated Euler step (0 when none).
+    aperiodic_eigenvalues : numpy.ndarray
+        Real eigenvalues [1/s] found (rigid-body modes near 0, overdamped
+        modes < 0, divergence > 0), rightmost first, at most as many as the
+        oscillatory modes asked for; listed apart so that they never crowd
+        the oscillatory modes out of the table.
+    aperiodic_shapes : numpy.ndarray
+        Their mode shapes, rows as ``aperiodic_eigenvalues``.
+    aperiodic_labels : tuple of ModeLabel
+        Their labels (shares from the kinetic energy for rigid-body modes).
+    n_aperiodic : int
+        Real eigenvalues found in all (may exceed those kept).
+    solver : str
+        Eigen-solver that gave the answer (``dense``, ``hermitian``, ``arnoldi``).
+    solver_notes : tuple of str
+        What failed on the way to it (retries, the dense fallback).
     """
 
     speed_hz: float
@@ -87,6 +114,12 @@ class Modes(EigenvalueViews):
     n_blades: int
     fingerprint: str
     dt: float = 0.0
+    aperiodic_eigenvalues: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    aperiodic_shapes: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), complex))
+    aperiodic_labels: tuple[ModeLabel, ...] = ()
+    n_aperiodic: int = 0
+    solver: str = ""
+    solver_notes: tuple[str, ...] = ()
     extra: dict[str, Any] = field(default_factory=dict, compare=False)
 
     def shape(self, i: int) -> dict[str, complex]:
@@ -94,38 +127,79 @@ class Modes(EigenvalueViews):
         return dict(zip(self.dof_names, self.shapes[i].tolist(), strict=True))
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready summary (no shapes)."""
+        """JSON-ready summary (no shapes).
+
+        ``modes`` are the oscillatory modes by frequency; ``aperiodic`` the
+        real eigenvalues kept apart (rightmost first), ``n_aperiodic`` how
+        many were found, ``unstable`` the warnings of :meth:`warnings`.
+        """
+        out = [dict(self._row(lab), frequency_hz=float(self.frequencies_hz[i]),
+                    growth_rate_per_s=float(self.growth_rates_per_s[i]),
+                    damping_ratio=float(self.damping_ratios[i]))
+               for i, lab in enumerate(self.labels)]
+        aper = [dict(self._row(lab), growth_rate_per_s=float(g), kind=_aperiodic_kind(g))
+                for g, lab in zip(self.aperiodic_eigenvalues, self.aperiodic_labels,
+                                  strict=True)]
+        return {"speed_hz": self.speed_hz, "method": self.method, "modes": out,
+                "aperiodic": aper, "n_aperiodic": self.n_aperiodic, "solver": self.solver,
+                "solver_notes": list(self.solver_notes), "unstable": self.warnings()}
+
+    @staticmethod
+    def _row(lab: ModeLabel) -> dict[str, Any]:
+        return {"family": lab.family, "order": lab.order, "nodal_diameter": lab.nodal_diameter,
+                "whirl": lab.whirl, "shares": {k: round(v, 6) for k, v in lab.shares.items()}}
+
+    def warnings(self) -> list[str]:
+        """One line per unstable mode found (growth rate above the threshold)."""
         out = []
         for i, lab in enumerate(self.labels):
-            out.append({
-                "frequency_hz": float(self.frequencies_hz[i]),
-                "growth_rate_per_s": float(self.growth_rates_per_s[i]),
-                "damping_ratio": float(self.damping_ratios[i]),
-                "family": lab.family,
-                "order": lab.order,
-                "nodal_diameter": lab.nodal_diameter,
-                "whirl": lab.whirl,
-                "shares": {k: round(v, 6) for k, v in lab.shares.items()},
-            })
-        return {"speed_hz": self.speed_hz, "method": self.method, "modes": out}
+            g = float(self.growth_rates_per_s[i])
+            if g > GROWTH_THRESHOLD:
+                out.append(f"unstable at n = {self.speed_hz:g} Hz: {describe_label(lab)} at "
+                           f"{self.frequencies_hz[i]:.4f} Hz grows at {g:+.4g} 1/s (flutter)")
+        for g, lab in zip(self.aperiodic_eigenvalues, self.aperiodic_labels, strict=True):
+            if g > GROWTH_THRESHOLD:
+                out.append(f"unstable at n = {self.speed_hz:g} Hz: {describe_label(lab)} diverges "
+                           f"at {g:+.4g} 1/s (real eigenvalue: divergence, no oscillation)")
+        return out
 
     def table(self) -> str:
-        """Readable fixed-width table of the modes."""
+        """Readable fixed-width table: oscillatory modes, then the real ones apart.
+
+        Growth rates and damping ratios of neutral modes below the
+        finite-difference noise floor (:data:`NOISE_GROWTH`) print as 0.
+        """
         rotor = self.n_blades > 1
-        head = f"{'#':>3}  {'family':<10} {'order':>5} " + (f"{'K':>3} {'whirl':<5} "
+        cols = f"{'#':>3}  {'family':<10} {'order':>5} " + (f"{'K':>3} {'whirl':<5} "
                                                              if rotor else "")
-        head += f"{'freq [Hz]':>12} {'damping':>10} {'growth [1/s]':>13}  shares"
+        head = cols + (f"{'freq [Hz]':>12} {'damp. ratio':>11} {'growth [1/s]':>13}  "
+                       "strain-energy shares")
         lines = [head, "-" * len(head)]
+        noise = np.abs(self.growth_rates_per_s) < NOISE_GROWTH
+        zeta = np.where(noise, 0.0, self.damping_ratios)
+        growth = np.where(noise, 0.0, self.growth_rates_per_s)
         for i, lab in enumerate(self.labels):
-            nd = "-" if lab.nodal_diameter is None else str(lab.nodal_diameter)
-            wh = {"progressive": "prog", "regressive": "regr"}.get(lab.whirl or "", "")
-            k = f"{nd:>3} {wh:<5} " if rotor else ""
-            sh = " ".join(f"{n[:3]}={v:.2f}" for n, v in lab.shares.items() if v >= 0.005)
-            lines.append(
-                f"{i + 1:>3}  {lab.family:<10} {lab.order:>5} {k}{self.frequencies_hz[i]:>12.4f} "
-                f"{self.damping_ratios[i]:>10.2e} {self.growth_rates_per_s[i]:>13.3e}  {sh}"
-            )
+            lines.append(f"{i + 1:>3}  {self._cols(lab, rotor)}{self.frequencies_hz[i]:>12.4f} "
+                         f"{zeta[i]:>11.2e} {growth[i]:>13.3e}  {_shares(lab)}")
+        if self.n_aperiodic:
+            kept = len(self.aperiodic_eigenvalues)
+            lines.append("")
+            lines.append(f"real eigenvalues (no oscillation): {self.n_aperiodic} found"
+                         + (f", the {kept} rightmost:" if kept < self.n_aperiodic else ":"))
+            sub = cols + f"{'kind':<11} {'growth [1/s]':>13}  shares"
+            lines += [sub, "-" * len(sub)]
+            for i, (g, lab) in enumerate(zip(self.aperiodic_eigenvalues, self.aperiodic_labels,
+                                             strict=True)):
+                shown = 0.0 if abs(g) < NOISE_GROWTH else g
+                lines.append(f"{i + 1:>3}  {self._cols(lab, rotor)}{_aperiodic_kind(g):<11} "
+                             f"{shown:>13.3e}  {_shares(lab)}")
         return "\n".join(lines)
+
+    @staticmethod
+    def _cols(lab: ModeLabel, rotor: bool) -> str:
+        nd = "-" if lab.nodal_diameter is None else str(lab.nodal_diameter)
+        wh = {"progressive": "prog", "regressive": "regr"}.get(lab.whirl or "", "")
+        return f"{lab.family:<10} {lab.order:>5} " + (f"{nd:>3} {wh:<5} " if rotor else "")
 
     def plot(self, ax: Any = None) -> Any:
         """Bar chart of frequencies coloured by family (see :mod:`rotorsim.plotting`)."""
@@ -141,6 +215,22 @@ class Modes(EigenvalueViews):
         from rotorsim.plotting.shapes import plot_mode_shape
 
         return plot_mode_shape(rotor, self, i, ax=ax)
+
+
+def _shares(lab: ModeLabel) -> str:
+    return " ".join(f"{n[:3]}={v:.2f}" for n, v in lab.shares.items() if v >= 0.005)
+
+
+def describe_label(lab: ModeLabel) -> str:
+    k = "" if lab.nodal_diameter is None else f" K{lab.nodal_diameter}"
+    return f"{lab.family} {lab.order}{k}" + (f" {lab.whirl}" if lab.whirl else "")
+
+
+def _aperiodic_kind(growth: float) -> str:
+    """``rigid`` (0 within noise), ``divergent`` (> threshold) or ``overdamped``."""
+    if abs(growth) < NOISE_GROWTH:
+        return "rigid"
+    return "divergent" if growth > GROWTH_THRESHOLD else "overdamped"
 
 
 def blade_layout_of(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[str]]:
@@ -163,26 +253,12 @@ def blade_layout_of(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[s
     return len(blades), index, kinds
 
 
-def _eig(matrix: np.ndarray, n_dof: int, n_want: int, sigma: float
-         ) -> tuple[np.ndarray, np.ndarray]:
-    size = matrix.shape[0]
-    # One BLAS thread: identical results whatever the machine's thread count,
-    # and multi-threaded OpenBLAS on a busy 2-core machine was measured 80x
-    # slower on these sizes (3.7 s instead of 48 ms for a 256 x 256 eig).
-    with one_blas_thread():
-        if size <= _DENSE_LIMIT or 2 * n_want + 10 >= size - 2:
-            val, vec = scipy.linalg.eig(matrix, check_finite=False)
-        else:
-            # Only the lowest modes are wanted: shift-invert Arnoldi about
-            # sigma, from a fixed start vector so results are reproducible.
-            v0 = np.ones(size) / np.sqrt(size)
-            val, vec = scipy.sparse.linalg.eigs(matrix, k=2 * n_want + 10, sigma=sigma,
-                                                which="LM", v0=v0)
-    return val, vec[:n_dof]
-
-
-def eigen(lin: LinearSystem, n_want: int, how: str = "exact") -> tuple[np.ndarray, np.ndarray]:
+def eigen(lin: LinearSystem, n_want: int, how: str = "exact") -> EigenSolution:
     """Continuous eigenvalues [1/s] and position parts of the eigenvectors.
+
+    Holds at least the ``n_want`` lowest oscillatory modes (see
+    :func:`rotorsim.analysis.eigsolve.lowest_modes` for how the solver is
+    chosen and what it falls back to).
 
     ``how="exact"``: eigenvalues of :meth:`LinearSystem.state_matrix` (for
     the transition path, the Euler step undone exactly). ``how="log"``:
@@ -194,92 +270,57 @@ def eigen(lin: LinearSystem, n_want: int, how: str = "exact") -> tuple[np.ndarra
     if how == "log":
         if lin.transition is None:
             raise ValueError("eigen='log' needs the transition path")
-        z, vec = _eig(lin.transition, lin.n_dof, n_want, 1.0)
-        return np.log(z.astype(complex)) / lin.dt, vec
+        # (T - I)/dt has T's eigenvectors and eigenvalues (z - 1)/dt near the
+        # continuous ones, so the same shifts about 0 find the lowest modes.
+        size = lin.transition.shape[0]
+        sol = lowest_modes((lin.transition - np.eye(size)) / lin.dt, lin.n_dof, n_want)
+        z = 1.0 + lin.dt * sol.eigenvalues.astype(complex)
+        return dataclasses.replace(sol, eigenvalues=np.log(z) / lin.dt)
     if how != "exact":
         raise ValueError(f"eigen must be 'exact' or 'log', got {how!r}")
     state = lin.state_matrix()
-    if 2 * lin.n_dof <= _DENSE_LIMIT:
-        conservative = _gyroscopic_eig(lin.mass, state, lin.n_dof, n_want)
-        if conservative is not None:
-            return conservative
-    # sigma slightly off zero: a free (unsprung) DOF has lambda = 0 exactly.
-    return _eig(state, lin.n_dof, n_want, 1e-3)
+    conservative = None
+    if 2 * lin.n_dof <= DENSE_LIMIT:
+        conservative = gyroscopic(lin.mass, state, lin.n_dof, n_want)
+    return lowest_modes(state, lin.n_dof, n_want, conservative=conservative)
 
 
-#: Relative size of the symmetric part of C (damping) and the skew part of K
-#: (circulatory forces) below which a system is taken as conservative
-#: gyroscopic; the finite-difference noise measured is 5e-9 and 2e-8 (blade),
-#: 8e-6 on K with a stiff hub.
-_SYM_TOL_C, _SYM_TOL_K = 1e-7, 2e-5
-
-
-def _gyroscopic_eig(mass: np.ndarray, state: np.ndarray, n: int, n_want: int
-                    ) -> tuple[np.ndarray, np.ndarray] | None:
-    """Eigen-solution of M q'' + G q' + K q = 0 with G skew and K positive definite.
-
-    Such a system is neutrally stable; with x = (q', q) it reads
-    B x' + A x = 0, B = diag(M, K) positive definite and A = [[G, K], [-K, 0]]
-    skew, so lambda = i omega with omega the real eigenvalues of the
-    Hermitian pencil (i A, B): a Hermitian solver for the lowest ``n_want``
-    only, about twice as fast as the general one (and its growth rates are 0,
-    not noise). Returns None for any other system (damped, circulatory,
-    indefinite K: gyroscopically stabilised or unstable), which then takes
-    the general path.
-    """
-    stiff = -mass @ state[n:, :n]
-    damp = -mass @ state[n:, n:]
-    scale_c = np.linalg.norm(damp)
-    if scale_c > 0 and np.linalg.norm(damp + damp.T) > _SYM_TOL_C * scale_c:
-        return None
-    if np.linalg.norm(stiff - stiff.T) > _SYM_TOL_K * np.linalg.norm(stiff):
-        return None
-    k_sym = 0.5 * (stiff + stiff.T)
-    try:
-        np.linalg.cholesky(k_sym)
-    except np.linalg.LinAlgError:
-        return None
-    g = 0.5 * (damp - damp.T)
-    zero = np.zeros((n, n))
-    a = np.block([[g, k_sym], [-k_sym, zero]])
-    b = np.block([[0.5 * (mass + mass.T), zero], [zero, k_sym]])
-    k = min(n_want + 10, n)
-    with one_blas_thread():
-        omega, vec = scipy.linalg.eigh(1j * a, b, subset_by_index=[n, n + k - 1],
-                                       driver="gvx", check_finite=False)
-    return 1j * omega, vec[n:]
-
-
-def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact") -> Modes:
-    """Eigenmodes of a linear system, lowest ``n_modes`` by frequency.
+def label_eigenpairs(lin: LinearSystem, lam: np.ndarray, vec: np.ndarray
+                     ) -> tuple[np.ndarray, tuple[ModeLabel, ...]]:
+    """Normalised shapes and labels of eigenpairs of ``lin``.
 
     Parameters
     ----------
     lin : LinearSystem
-        From :func:`rotorsim.analysis.linearise`.
-    n_modes : int
-        Number of modes to keep (oscillatory modes counted once; real
-        eigenvalues count as modes of zero frequency).
-    """
-    if n_modes < 1:
-        raise ValueError(f"n_modes must be at least 1, got {n_modes!r}")
-    lam, vec = eigen(lin, n_modes, eigen_method)
-    scale = np.abs(lam) + 1e-12
-    keep = (lam.imag > 1e-9 * scale) | (np.abs(lam.imag) <= 1e-9 * scale)
-    if eigen_method == "log":
-        # Beyond omega*dt = 1 the Euler step no longer resolves the mode.
-        keep &= np.abs(lam.imag) * lin.dt < 1.0
-    lam, vec = lam[keep], vec[:, keep]
-    lam = np.where(np.abs(lam.imag) <= 1e-9 * (np.abs(lam) + 1e-12), lam.real + 0j, lam)
-    order = np.lexsort((lam.real, lam.imag))[:n_modes]
-    lam, vec = lam[order], vec[:, order].T.copy()
+        The system the eigenpairs belong to.
+    lam : numpy.ndarray
+        Eigenvalues [1/s], one per mode, in the order wanted.
+    vec : numpy.ndarray
+        Complex (m, n_dof) position parts of the eigenvectors, rows as ``lam``.
 
+    Returns
+    -------
+    shapes : numpy.ndarray
+        The rows re-phased (largest-energy component real positive) and
+        scaled (largest component of the dominant kind 1); degenerate
+        clusters of a rotor re-based onto pure nodal diameters.
+    labels : tuple of ModeLabel
+    """
+    vec = np.array(vec, dtype=complex)
+    if len(lam) == 0:
+        return vec.reshape(0, lin.n_dof), ()
     k = lin.spring_stiffness
     n_blades, index, _ = blade_layout_of(lin.dof_names)
     if n_blades > 1:
         vec = symmetry_adapt(lam, vec, index, k)
     kinds = np.array(["hub" if n.startswith("hub/") else parse_dof(n).kind for n in lin.dof_names])
     energy = np.abs(vec) ** 2 * k
+    kinetic = np.abs(vec) ** 2 * np.abs(np.diag(lin.mass))
+    # A rigid-body mode (a free hub at n = 0) strains no spring: its shares
+    # come from the kinetic energy instead, so it is labelled by what moves.
+    # Rayleigh frequency below 1e-3 rad/s: FD noise on a zero eigenvalue.
+    rigid = energy.sum(axis=1) <= 1e-6 * kinetic.sum(axis=1)
+    energy = np.where(rigid[:, None], kinetic, energy)
     total = energy.sum(axis=1, keepdims=True)
     total[total == 0] = 1.0
     shares = {kind: (energy[:, kinds == kind].sum(axis=1) / total[:, 0]) for kind in KINDS}
@@ -300,20 +341,65 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact") -> 
         t_all = np.einsum("md,de,me->m", vec.conj(), m, vec).real
         t_hub = np.einsum("md,de,me->m", vec[:, hub].conj(), m[np.ix_(hub, hub)], vec[:, hub]).real
         hub_kinetic = t_hub / np.where(t_all > 0, t_all, 1.0)
+    freqs = np.asarray(lam).imag / (2 * math.pi)
     if n_blades > 1:
-        bv = vec[:, index]
-        labels = label_modes(lam.imag / (2 * math.pi), shares, bv, k[index[0]], hub_kinetic)
+        labels = label_modes(freqs, shares, vec[:, index], k[index[0]], hub_kinetic,
+                             speed_hz=lin.speed_hz)
     else:
-        labels = label_modes(lam.imag / (2 * math.pi), shares, None, None, hub_kinetic)
+        labels = label_modes(freqs, shares, None, None, hub_kinetic, speed_hz=lin.speed_hz)
+    return vec, tuple(labels)
+
+
+def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact") -> Modes:
+    """Eigenmodes of a linear system: the lowest ``n_modes`` oscillatory ones.
+
+    Parameters
+    ----------
+    lin : LinearSystem
+        From :func:`rotorsim.analysis.linearise`.
+    n_modes : int
+        Number of oscillatory modes to keep, by frequency (a conjugate pair
+        counts once). Real eigenvalues (rigid-body, overdamped, divergent)
+        never take their places: the rightmost ``n_modes`` of those found are
+        kept apart, in :attr:`Modes.aperiodic_eigenvalues`.
+    eigen_method : str
+        ``"exact"`` or ``"log"`` (see :func:`eigen`).
+    """
+    if n_modes < 1:
+        raise ValueError(f"n_modes must be at least 1, got {n_modes!r}")
+    sol = eigen(lin, n_modes, eigen_method)
+    lam, vec = sol.eigenvalues, sol.vectors
+    found = np.abs(lam) <= sol.complete_below
+    if eigen_method == "log":
+        # Beyond omega*dt = 1 the Euler step no longer resolves the mode.
+        found &= np.abs(lam.imag) * lin.dt < 1.0
+    osc = found & is_oscillatory(lam)
+    real = found & (np.abs(lam.imag) <= REAL_TOL * (np.abs(lam) + 1e-300))
+    io = np.nonzero(osc)[0]
+    io = io[np.lexsort((lam[io].real, lam[io].imag))][:n_modes]
+    ir = np.nonzero(real)[0]
+    ir = ir[np.argsort(-lam[ir].real, kind="stable")]
+    n_real = len(ir)
+    ir = ir[:n_modes]
+    shapes, labels = label_eigenpairs(lin, lam[io], vec[:, io].T)
+    lam_r = lam[ir].real + 0j
+    shapes_r, labels_r = label_eigenpairs(lin, lam_r, vec[:, ir].T)
+    n_blades, _, _ = blade_layout_of(lin.dof_names)
     return Modes(
         speed_hz=lin.speed_hz,
         method=lin.method if eigen_method == "exact" else f"{lin.method}-log",
-        eigenvalues=lam,
+        eigenvalues=lam[io],
         dof_names=lin.dof_names,
-        shapes=vec,
-        labels=tuple(labels),
+        shapes=shapes,
+        labels=labels,
         n_blades=max(n_blades, 1),
         fingerprint=lin.fingerprint,
         dt=lin.dt,
-        extra={"weights": k},
+        aperiodic_eigenvalues=lam_r.real.copy(),
+        aperiodic_shapes=shapes_r,
+        aperiodic_labels=labels_r,
+        n_aperiodic=n_real,
+        solver=sol.solver,
+        solver_notes=sol.notes,
+        extra={"weights": lin.spring_stiffness},
     )

@@ -1,66 +1,139 @@
-"""Stability over rotor speed: onset and end of unstable bands, peak growth."""
+"""Stability over rotor speed: every unstable band, its edges, peak and mode.
+
+At each speed the least stable eigenvalue is taken from the *whole*
+spectrum of the linearised system (:func:`rotorsim.analysis.eigsolve.rightmost`),
+never from a subset ordered by frequency: with blade damping the lowest
+"modes" by frequency are overdamped real ones, and a frequency-ordered subset
+can miss the unstable mode entirely.
+"""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import mujoco
 import numpy as np
 
+from rotorsim.analysis.eigsolve import GROWTH_THRESHOLD, rightmost
 from rotorsim.analysis.equilibrium import equilibrium
-from rotorsim.analysis.linearise import linearise
-from rotorsim.analysis.modal import Modes, modes
+from rotorsim.analysis.linearise import LinearSystem, linearise
+from rotorsim.analysis.modal import Modes, describe_label, modes
 from rotorsim.analysis.search import golden_max
 from rotorsim.blas import one_blas_thread
+from rotorsim.errors import AnalysisError
 
-__all__ = ["GROWTH_THRESHOLD", "Stability", "max_growth", "stability"]
+__all__ = ["GROWTH_THRESHOLD", "Band", "Stability", "least_stable", "max_growth", "stability"]
 
-#: Growth rate [1/s] above which a mode counts as unstable: well above the
-#: finite-difference noise of neutral modes (< 1e-6 1/s with the exact
-#: recovery of the Euler step, see rotorsim.analysis.modal.eigen).
-GROWTH_THRESHOLD = 1e-4
+
+@dataclass(frozen=True)
+class Band:
+    """One unstable speed band.
+
+    Attributes
+    ----------
+    onset_hz : float
+        Speed [Hz] where the largest growth rate rises through the threshold
+        (the range start when already unstable there: ``open_start``).
+    end_hz : float or None
+        Speed [Hz] where it falls back; None when still unstable at the range end.
+    peak_growth_per_s : float
+        Largest growth rate [1/s] in the band.
+    peak_speed_hz : float
+        Its speed [Hz].
+    mode : str
+        The mode that is least stable at the peak (family, order, K, whirl).
+    frequency_hz : float or None
+        Its frequency [Hz] in the rotating frame at the peak (0: divergence;
+        None if the analysis failed there).
+    open_start : bool
+        The band starts at or before the range start.
+    """
+
+    onset_hz: float
+    end_hz: float | None
+    peak_growth_per_s: float
+    peak_speed_hz: float
+    mode: str
+    frequency_hz: float | None
+    open_start: bool = False
+
+    def to_dict(self) -> dict[str, Any]:
+        """The layout of one entry of ``bands`` in ``rotorsim stability --json``."""
+        return {"onset_hz": self.onset_hz, "end_hz": self.end_hz,
+                "peak_growth_per_s": self.peak_growth_per_s,
+                "peak_speed_hz": self.peak_speed_hz, "mode": self.mode,
+                "frequency_hz": self.frequency_hz, "open_start": self.open_start}
 
 
 @dataclass(frozen=True)
 class Stability:
-    """Unstable band of a rotor over a speed range.
+    """Unstable bands of a rotor over a speed range.
 
     Attributes
     ----------
     case : str
     range_hz : tuple of float
         Speeds searched [Hz].
-    onset_hz, band_end_hz : float or None
-        Speeds [Hz] where the largest growth rate crosses the threshold
-        upward and back downward (bisected to ``tol_hz``); None if none.
-    peak_growth_rate_per_s, peak_speed_hz : float or None
-        Largest growth rate [1/s] in the range and its speed [Hz].
+    bands : tuple of Band
+        Every unstable band found, in speed order.
     scan_hz, scan_growth : numpy.ndarray
-        The coarse scan: speeds and largest growth rate at each.
+        The coarse scan: speeds and largest growth rate at each (NaN where
+        the speed failed; those are listed in ``failed``).
     tol_hz : float
+        Bisection tolerance on the band edges [Hz].
+    failed : tuple of (float, str)
+        Speeds [Hz] where the equilibrium or the eigen-solution failed, with
+        the reason; the result holds only the speeds that succeeded.
+    warnings : tuple of str
+        What makes the result less than sure (failed speeds near an edge).
     """
 
     case: str
     range_hz: tuple[float, float]
-    onset_hz: float | None
-    band_end_hz: float | None
-    peak_growth_rate_per_s: float | None
-    peak_speed_hz: float | None
+    bands: tuple[Band, ...]
     scan_hz: np.ndarray
     scan_growth: np.ndarray
     tol_hz: float
+    failed: tuple[tuple[float, str], ...] = ()
+    warnings: tuple[str, ...] = field(default=())
+
+    @property
+    def onset_hz(self) -> float | None:
+        """Onset [Hz] of the first band, None if stable throughout."""
+        return self.bands[0].onset_hz if self.bands else None
+
+    @property
+    def band_end_hz(self) -> float | None:
+        """End [Hz] of the first band (None if none, or unstable to the range end)."""
+        return self.bands[0].end_hz if self.bands else None
+
+    @property
+    def peak_growth_rate_per_s(self) -> float | None:
+        """Largest growth rate [1/s] over all bands."""
+        return max(b.peak_growth_per_s for b in self.bands) if self.bands else None
+
+    @property
+    def peak_speed_hz(self) -> float | None:
+        """Speed [Hz] of the largest growth rate over all bands."""
+        if not self.bands:
+            return None
+        return max(self.bands, key=lambda b: b.peak_growth_per_s).peak_speed_hz
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON layout of ``rotorsim stability --json``."""
         return {
             "case": self.case,
+            "range_hz": list(self.range_hz),
             "onset_hz": self.onset_hz,
             "band_end_hz": self.band_end_hz,
             "peak_growth_rate_per_s": self.peak_growth_rate_per_s,
             "peak_speed_hz": self.peak_speed_hz,
+            "bands": [b.to_dict() for b in self.bands],
+            "failed_speeds": [{"speed_hz": s, "error": e} for s, e in self.failed],
+            "warnings": list(self.warnings),
         }
 
     def plot(self, ax: Any = None) -> Any:
@@ -71,16 +144,32 @@ class Stability:
 
 
 def max_growth(m: Modes) -> float:
-    """Largest growth rate [1/s] among the modes."""
-    return float(np.max(m.growth_rates_per_s))
+    """Largest growth rate [1/s] among the modes a :class:`Modes` holds.
+
+    Only as complete as the modes solved for; :func:`least_stable` looks at
+    the whole spectrum.
+    """
+    g = list(m.growth_rates_per_s) + list(m.aperiodic_eigenvalues)
+    return float(np.max(g))
 
 
-def _solver(model: mujoco.MjModel, n_modes: int) -> Callable[[float], float]:
-    def growth(speed: float) -> float:
-        eq = equilibrium(model, speed)
-        return max_growth(modes(linearise(model, eq), n_modes))
+def least_stable(lin: LinearSystem) -> complex:
+    """The rightmost eigenvalue [1/s] of the whole linearised system (Im >= 0)."""
+    return complex(rightmost(lin.state_matrix(), lin.n_dof, 1).eigenvalues[0])
 
-    return growth
+
+def _mode_name(lin: LinearSystem, n_modes: int) -> tuple[str, float]:
+    """Label and frequency [Hz] of the least stable mode of ``lin``."""
+    sol = rightmost(lin.state_matrix(), lin.n_dof, 1)
+    lam = complex(sol.eigenvalues[0])
+    m = modes(lin, n_modes)
+    cands = np.concatenate([m.eigenvalues, m.aperiodic_eigenvalues + 0j])
+    labs = m.labels + m.aperiodic_labels
+    if len(cands):
+        j = int(np.argmin(np.abs(cands - lam)))
+        if abs(cands[j] - lam) <= 1e-6 * max(abs(lam), 1.0):
+            return describe_label(labs[j]), lam.imag / (2 * math.pi)
+    return f"a mode above the {n_modes} lowest", lam.imag / (2 * math.pi)
 
 
 def stability(
@@ -94,14 +183,14 @@ def stability(
     threshold: float = GROWTH_THRESHOLD,
     progress: Callable[[int, int], None] | None = None,
 ) -> Stability:
-    """Bracket and bisect the speeds where the largest growth rate crosses zero.
+    """Scan, then bisect every speed where the largest growth rate crosses the threshold.
 
     Parameters
     ----------
     model : mujoco.MjModel
         The rotor model.
     range_hz : (float, float)
-        Speed range [Hz] to search.
+        Speed range [Hz] to search, 0 <= A < B.
     case : str
         Case name for the result.
     step_hz : float
@@ -109,7 +198,8 @@ def stability(
     tol_hz : float
         Bisection tolerance [Hz] on the band edges.
     n_modes : int
-        Lowest modes examined at each speed.
+        Modes solved for to name the unstable mode (the growth rates
+        themselves always come from the whole spectrum).
     threshold : float
         Growth rate [1/s] that counts as unstable.
     progress : callable, optional
@@ -117,48 +207,110 @@ def stability(
     """
     a, b = (float(x) for x in range_hz)
     if not (math.isfinite(a) and math.isfinite(b)) or a < 0 or b <= a:
-        raise ValueError(f"--range must be A:B with 0 <= A < B, got {a}:{b}")
+        raise ValueError(f"speed range must satisfy 0 <= start < stop, got {a}:{b}")
     if not (tol_hz > 0 and step_hz > 0):
-        raise ValueError("step_hz and tol_hz must be positive")
-    growth = _solver(model, n_modes)
+        raise ValueError(f"step_hz and tol_hz must be positive, got {step_hz}, {tol_hz}")
+    failed: dict[float, str] = {}
+    warnings: list[str] = []
+    cache: dict[float, float] = {}
+
+    def growth(speed: float) -> float | None:
+        if speed in cache:
+            return cache[speed]
+        if speed in failed:
+            return None
+        try:
+            lin = linearise(model, equilibrium(model, speed))
+            g = least_stable(lin).real
+        except AnalysisError as exc:
+            failed[speed] = str(exc)
+            return None
+        cache[speed] = g
+        return g
+
     n = max(2, int(math.ceil((b - a) / step_hz)) + 1)
     scan = np.linspace(a, b, n)
     values = np.empty(n)
     with one_blas_thread():
         for i, s in enumerate(scan):
-            values[i] = growth(float(s))
+            g = growth(float(s))
+            values[i] = np.nan if g is None else g
             if progress:
                 progress(i + 1, n)
+
+        def unstable_at(x: float, lo: float, hi: float) -> bool | None:
+            # A speed that fails (e.g. the equilibrium at a critical speed) is
+            # nudged inside the bracket before the edge is given up as unsure.
+            for y in (x, x + 0.25 * (hi - lo), x - 0.25 * (hi - lo)):
+                g = growth(y)
+                if g is not None:
+                    return g > threshold
+            return None
 
         def bisect(lo: float, hi: float, rising: bool) -> float:
             while hi - lo > tol_hz:
                 mid = 0.5 * (lo + hi)
-                unstable = growth(mid) > threshold
-                if unstable == rising:
+                u = unstable_at(mid, lo, hi)
+                if u is None:
+                    warnings.append(f"band edge between {lo:.4f} and {hi:.4f} Hz not resolved "
+                                    "further: the analysis failed there")
+                    break
+                if u == rising:
                     hi = mid
                 else:
                     lo = mid
             return round(float(0.5 * (lo + hi)), 6)
 
-        unstable = values > threshold
-        onset = end = None
-        ups = np.nonzero(~unstable[:-1] & unstable[1:])[0]
-        downs = np.nonzero(unstable[:-1] & ~unstable[1:])[0]
-        if ups.size:
-            onset = bisect(scan[ups[0]], scan[ups[0] + 1], rising=True)
-        elif unstable[0]:
-            onset = float(scan[0])
-        if onset is not None:
-            after = downs[scan[downs] >= onset - step_hz] if downs.size else downs
-            if after.size:
-                end = bisect(scan[after[0]], scan[after[0] + 1], rising=False)
-        peak = peak_speed = None
-        if unstable.any():
-            i = int(np.argmax(values))
-            lo, hi = scan[max(i - 1, 0)], scan[min(i + 1, n - 1)]
-            x, best = golden_max(growth, float(lo), float(hi), tol_hz)
+        ok = np.nonzero(np.isfinite(values))[0]
+        bands = []
+        start: tuple[float, bool] | None = None
+        for j, i in enumerate(ok):
+            u = values[i] > threshold
+            prev = ok[j - 1] if j else None
+            if u and start is None:
+                if prev is None:
+                    start = (float(scan[i]), True) if i == 0 else (
+                        bisect(a, float(scan[i]), True), False)
+                else:
+                    start = (bisect(float(scan[prev]), float(scan[i]), True), False)
+            elif not u and start is not None:
+                end = bisect(float(scan[prev]), float(scan[i]), False)
+                bands.append((start, end))
+                start = None
+        if start is not None:
+            bands.append((start, None))
+
+        result = []
+        for (onset, open_start), end in bands:
+            lo, hi = onset, b if end is None else end
+            inside = ok[(scan[ok] >= lo - 1e-12) & (scan[ok] <= hi + 1e-12)]
+            if inside.size:
+                i = int(inside[np.argmax(values[inside])])
+                blo, bhi = max(scan[max(i - 1, 0)], lo), min(scan[min(i + 1, n - 1)], hi)
+            else:
+                blo, bhi = lo, hi
+
+            def g_or_low(x: float) -> float:
+                g = growth(x)
+                return -math.inf if g is None else g
+
+            x, best = golden_max(g_or_low, float(blo), float(bhi), tol_hz)
             peak_speed = round(float(x), 6)
-            peak = max(float(np.max(values)), best, growth(peak_speed))
-    return Stability(case=case, range_hz=(a, b), onset_hz=onset, band_end_hz=end,
-                     peak_growth_rate_per_s=peak, peak_speed_hz=peak_speed,
-                     scan_hz=scan, scan_growth=values, tol_hz=tol_hz)
+            cands = [(g_or_low(peak_speed), peak_speed), (best, x)] + [
+                (float(values[k]), float(scan[k])) for k in inside]
+            peak, at = max(cands)
+            at = round(float(at), 6)
+            try:
+                lin = linearise(model, equilibrium(model, at))
+                mode, freq = _mode_name(lin, n_modes)
+            except AnalysisError as exc:
+                mode, freq = f"unknown ({exc})", None
+            result.append(Band(onset_hz=onset, end_hz=end, peak_growth_per_s=float(peak),
+                               peak_speed_hz=at, mode=mode,
+                               frequency_hz=None if freq is None else round(float(freq), 6),
+                               open_start=open_start))
+    for s, e in sorted(failed.items()):
+        warnings.append(f"analysis failed at {s:g} Hz: {e}")
+    return Stability(case=case, range_hz=(a, b), bands=tuple(result), scan_hz=scan,
+                     scan_growth=values, tol_hz=tol_hz, failed=tuple(sorted(failed.items())),
+                     warnings=tuple(warnings))

@@ -13,6 +13,9 @@ import os
 import sys
 import time
 from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
@@ -21,8 +24,16 @@ from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import linearise
 from rotorsim.analysis.modal import Modes, modes
 from rotorsim.blas import one_blas_thread
+from rotorsim.errors import AnalysisError, SweepError
 
-__all__ = ["default_workers", "local_solver", "progress_bar", "speed_grid", "sweep"]
+__all__ = [
+    "FailedSpeed",
+    "default_workers",
+    "local_solver",
+    "progress_bar",
+    "speed_grid",
+    "sweep",
+]
 
 _CHUNK = 6
 
@@ -50,26 +61,66 @@ def progress_bar(total: int, label: str = "") -> Callable[[int], None]:
     return update
 
 
-def _chunk(args: tuple[str, list[float], int]) -> list[Modes]:
+@dataclass(frozen=True)
+class FailedSpeed:
+    """A sweep speed whose equilibrium or eigen-solution failed.
+
+    Attributes
+    ----------
+    speed_hz : float
+        Rotor speed [Hz].
+    error : str
+        One-line reason.
+    """
+
+    speed_hz: float
+    error: str
+
+
+def _chunk(args: tuple[str, list[float], int]) -> list[Modes | FailedSpeed] | SweepError:
     xml, speeds, n_modes = args
-    model = mujoco.MjModel.from_xml_string(xml)
-    # One BLAS thread per worker: multi-threaded OpenBLAS on a loaded
-    # machine is up to 15x slower on these eigen-solves (measured, 2 cores).
-    with one_blas_thread():
-        return _walk(model, speeds, n_modes)
+    # Whatever goes wrong comes back as a value, never as an exception: an
+    # exception the parent cannot unpickle kills the pool's result thread and
+    # leaves the parent waiting for ever.
+    try:
+        model = mujoco.MjModel.from_xml_string(xml)
+        # One BLAS thread per worker: multi-threaded OpenBLAS on a loaded
+        # machine is up to 15x slower on these eigen-solves (measured, 2 cores).
+        with one_blas_thread():
+            return _walk(model, speeds, n_modes)
+    except SweepError as exc:
+        return SweepError(str(exc))
+    except BaseException as exc:  # noqa: BLE001 - reported to the parent as one line
+        return SweepError(f"sweep worker failed at {speeds[0]:g}-{speeds[-1]:g} Hz: "
+                          f"{type(exc).__name__}: {_one_line(exc)}")
 
 
-def _walk(model: mujoco.MjModel, speeds: Sequence[float], n_modes: int) -> list[Modes]:
-    out = []
+def _one_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    return text[0] if text else repr(exc)
+
+
+def _walk(model: mujoco.MjModel, speeds: Sequence[float], n_modes: int
+          ) -> list[Modes | FailedSpeed]:
+    out: list[Modes | FailedSpeed] = []
     guess = jac = None
     for n in speeds:
-        t0 = time.perf_counter()
-        eq = equilibrium(model, n, qpos_guess=guess, accel_jacobian=jac)
-        t1 = time.perf_counter()
-        lin = linearise(model, eq)
-        t2 = time.perf_counter()
-        m = modes(lin, n_modes)
-        t3 = time.perf_counter()
+        try:
+            t0 = time.perf_counter()
+            eq = equilibrium(model, n, qpos_guess=guess, accel_jacobian=jac)
+            t1 = time.perf_counter()
+            lin = linearise(model, eq)
+            t2 = time.perf_counter()
+            m = modes(lin, n_modes)
+            t3 = time.perf_counter()
+        except AnalysisError as exc:
+            # Flagged, not fatal: the other speeds are still computed, and the
+            # next one starts cold rather than from a state that failed.
+            out.append(FailedSpeed(float(n), _one_line(exc)))
+            guess = jac = None
+            continue
+        except Exception as exc:
+            raise SweepError(f"at {n:g} Hz: {type(exc).__name__}: {_one_line(exc)}") from exc
         # Phase timings [s] for the benchmarks (not part of the results' identity).
         m.extra["timing"] = {"equilibrium": t1 - t0, "linearise": t2 - t1, "eigen": t3 - t2}
         out.append(m)
@@ -77,15 +128,15 @@ def _walk(model: mujoco.MjModel, speeds: Sequence[float], n_modes: int) -> list[
     return out
 
 
-def local_solver(xml: str, n_modes: int) -> Callable[[list[float]], list[Modes]]:
-    """``solve(speeds) -> list[Modes]`` in this process, on one model compiled once.
+def local_solver(xml: str, n_modes: int) -> Callable[[list[float]], list[Modes | FailedSpeed]]:
+    """``solve(speeds) -> list[Modes | FailedSpeed]`` in this process, model compiled once.
 
     For the few extra speeds of refinements (tracking, resonances), where a
     process pool would cost more than it saves.
     """
     model = mujoco.MjModel.from_xml_string(xml)
 
-    def solve(speeds: list[float]) -> list[Modes]:
+    def solve(speeds: list[float]) -> list[Modes | FailedSpeed]:
         with one_blas_thread():
             return _walk(model, speeds, n_modes)
 
@@ -99,7 +150,7 @@ def sweep(
     n_modes: int = 20,
     workers: int | None = None,
     progress: bool = False,
-) -> list[Modes]:
+) -> list[Modes | FailedSpeed]:
     """Modes at each rotor speed.
 
     Parameters
@@ -118,29 +169,42 @@ def sweep(
 
     Returns
     -------
-    list of Modes
-        One per speed, in the order given.
+    list of Modes or FailedSpeed
+        One per speed, in the order given; a :class:`FailedSpeed` where the
+        equilibrium or the eigen-solution failed. Any other failure raises
+        :class:`~rotorsim.errors.SweepError` naming the speed, and stops the
+        workers.
     """
     speeds = [float(s) for s in speeds_hz]
     if not speeds:
         return []
     chunks = [speeds[i:i + _CHUNK] for i in range(0, len(speeds), _CHUNK)]
     update = progress_bar(len(speeds), "modes") if progress else None
-    results: list[Modes] = []
+    results: list[Modes | FailedSpeed] = []
     workers = default_workers() if workers is None else workers
     if isinstance(model, str) and workers > 1 and len(chunks) > 1:
         ctx = mp.get_context("fork") if sys.platform.startswith("linux") else mp.get_context()
-        with ctx.Pool(min(workers, len(chunks))) as pool:
-            for part in pool.imap(_chunk, [(model, c, n_modes) for c in chunks]):
+        # concurrent.futures, not multiprocessing.Pool: a worker that dies
+        # (or whose result cannot be unpickled) raises here instead of hanging.
+        pool = ProcessPoolExecutor(min(workers, len(chunks)), mp_context=ctx)
+        try:
+            for part in pool.map(_chunk, [(model, c, n_modes) for c in chunks]):
+                if isinstance(part, SweepError):
+                    raise part
                 results.extend(part)
                 if update:
                     update(len(results))
+        except BrokenProcessPool as exc:
+            raise SweepError(f"sweep worker died: {_one_line(exc)}") from None
+        finally:
+            pool.shutdown(wait=False, cancel_futures=True)
         return results
     compiled = mujoco.MjModel.from_xml_string(model) if isinstance(model, str) else model
-    for c in chunks:
-        results.extend(_walk(compiled, c, n_modes))
-        if update:
-            update(len(results))
+    with one_blas_thread():
+        for c in chunks:
+            results.extend(_walk(compiled, c, n_modes))
+            if update:
+                update(len(results))
     return results
 
 

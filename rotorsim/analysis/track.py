@@ -15,10 +15,15 @@ below ``mac_min`` or a rival candidate comes within ``margin`` of it; the
 speed step is then halved there (up to ``max_refine`` times) and the
 stretch re-tracked. What stays ambiguous is flagged on the branch, never
 silently relabelled.
+
+Every branch of a diagram has a name of its own (:func:`branch_names`): its
+label, ``"lag 1 K1 regressive"``, where no other branch has the same, else
+that label told apart by what differs.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -27,9 +32,10 @@ from typing import Any
 import numpy as np
 import scipy.optimize
 
+from rotorsim.analysis.classify import ModeLabel, has_whirl
 from rotorsim.analysis.modal import Modes
 
-__all__ = ["Branch", "FanDiagram", "mac_matrix", "track"]
+__all__ = ["Branch", "FanDiagram", "branch_names", "mac_matrix", "track"]
 
 DEGENERATE_RTOL = 1e-6
 
@@ -45,13 +51,21 @@ class Branch:
     whirl : str or None
         The whirl held over most of the branch's speeds (a hub whirl mode
         changes from progressive to regressive where its rotating-frame
-        frequency passes through zero); ``whirls`` has it per speed.
+        frequency passes through zero), counting only the speeds where the
+        mode has the branch's nodal diameter; None for K = 0 and K = N/2, and
+        where neither whirl holds over more speeds than the other.
     frequency_hz, growth_rate_per_s : numpy.ndarray
         One value per speed of the diagram [Hz], [1/s].
     ambiguous : numpy.ndarray
         bool per speed: the step *into* this speed could not be resolved.
     indices : numpy.ndarray
         Index of the branch's mode in each speed's :class:`Modes`.
+    whirls : tuple of (str or None)
+        The whirl of the mode's label at each speed; None at n = 0, where the
+        degenerate pairs have none.
+    name : str
+        Unique within the diagram (:func:`branch_names`); by default, and
+        where no other branch shares it, :attr:`label_name`.
     """
 
     family: str
@@ -63,13 +77,17 @@ class Branch:
     ambiguous: np.ndarray
     indices: np.ndarray
     whirls: tuple[str | None, ...] = ()
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.name:
+            object.__setattr__(self, "name", self.label_name)
 
     @property
-    def name(self) -> str:
-        """Short label, e.g. ``"lag 1 K1 regressive"``."""
-        k = "" if self.nodal_diameter is None else f" K{self.nodal_diameter}"
-        w = f" {self.whirl}" if self.whirl else ""
-        return f"{self.family} {self.order}{k}{w}"
+    def label_name(self) -> str:
+        """The label as a name, e.g. ``"lag 1 K1 regressive"`` (may repeat in a diagram)."""
+        stem = _label_stem(self)
+        return f"{stem} {self.whirl}" if self.whirl else stem
 
 
 @dataclass(frozen=True)
@@ -86,6 +104,9 @@ class FanDiagram:
     modes : tuple of Modes
         The modes at each speed (for shares and shapes along branches).
     n_blades : int
+    failed : tuple of FailedSpeed
+        Speeds whose equilibrium or eigen-solution failed (left out of the
+        diagram, listed in the JSON as ``failed_speeds``).
     """
 
     case: str
@@ -93,6 +114,7 @@ class FanDiagram:
     branches: tuple[Branch, ...]
     modes: tuple[Modes, ...] = field(repr=False)
     n_blades: int = 1
+    failed: tuple[Any, ...] = ()
 
     def shares(self, branch: int) -> dict[str, np.ndarray]:
         """Strain-energy shares per DOF kind along one branch."""
@@ -106,8 +128,10 @@ class FanDiagram:
         return {
             "case": self.case,
             "speeds_hz": [float(s) for s in self.speeds_hz],
+            "failed_speeds": [{"speed_hz": f.speed_hz, "error": f.error} for f in self.failed],
             "branches": [
                 {
+                    "name": b.name,
                     "family": b.family,
                     "order": b.order,
                     "nodal_diameter": b.nodal_diameter,
@@ -311,7 +335,13 @@ def track(
                 and budget > 0):
             budget -= 1
             mid = 0.5 * (pts[i][0] + pts[i + 1][0])
-            pts.insert(i + 1, (mid, solve([mid])[0]))
+            extra = solve([mid])[0]
+            if not isinstance(extra, Modes):
+                # The refined speed failed (its equilibrium, say): keep the
+                # step as it is, flagged ambiguous below.
+                depth[i] = max_refine
+                continue
+            pts.insert(i + 1, (mid, extra))
             d = depth.get(i, 0) + 1
             depth = {(j + 1 if j > i else j): v for j, v in depth.items()}
             depth[i], depth[i + 1] = d, d
@@ -327,23 +357,116 @@ def track(
     n_s = len(pts)
     idx = np.array(columns).T
     amb_flags = np.array(flags).T
+    n_blades = pts[0][1].n_blades
     branches = []
     for b in range(n_branches):
         labs = [pts[s][1].labels[idx[b, s]] for s in range(n_s)]
         lam = np.array([pts[s][1].eigenvalues[idx[b, s]] for s in range(n_s)])
-        whirls = tuple(lab.whirl for lab in labs)
-        defined = [w for w in whirls if w]
-        whirl = max(("regressive", "progressive"), key=defined.count) if defined else None
+        # At rest the degenerate pairs' travelling basis is arbitrary (see
+        # classify.label_modes), whatever the Modes were labelled with.
+        whirls = tuple(None if pts[s][0] == 0.0 else lab.whirl for s, lab in enumerate(labs))
         first = labs[0]
         branches.append(Branch(
             family=first.family, order=first.order, nodal_diameter=first.nodal_diameter,
-            whirl=whirl, frequency_hz=lam.imag / (2 * math.pi), growth_rate_per_s=lam.real,
+            whirl=_held_whirl(first.nodal_diameter, n_blades,
+                              _own_whirls(first.nodal_diameter, labs, whirls)),
+            frequency_hz=lam.imag / (2 * math.pi), growth_rate_per_s=lam.real,
             ambiguous=amb_flags[b], indices=idx[b], whirls=whirls,
         ))
+    speeds = np.array([p[0] for p in pts])
+    modes = tuple(p[1] for p in pts)
+    names = branch_names(branches, speeds, modes)
     return FanDiagram(
         case=case,
-        speeds_hz=np.array([p[0] for p in pts]),
-        branches=tuple(branches),
-        modes=tuple(p[1] for p in pts),
-        n_blades=pts[0][1].n_blades,
+        speeds_hz=speeds,
+        branches=tuple(dataclasses.replace(b, name=n) for b, n in zip(branches, names,
+                                                                          strict=True)),
+        modes=modes,
+        n_blades=n_blades,
     )
+
+
+def _label_stem(b: Branch) -> str:
+    k = "" if b.nodal_diameter is None else f" K{b.nodal_diameter}"
+    return f"{b.family} {b.order}{k}"
+
+
+def _own_whirls(k: int | None, labels: Sequence[ModeLabel], whirls: Sequence[str | None]
+                ) -> list[str]:
+    """The defined whirls of a branch at the speeds where its mode has nodal diameter ``k``.
+
+    Where the tracked mode is labelled with another K (a hand-over, or a
+    degenerate cluster of several K) its whirl is that K's, not the branch's.
+    """
+    return [w for lab, w in zip(labels, whirls, strict=True) if w and lab.nodal_diameter == k]
+
+
+def _held_whirl(k: int | None, n_blades: int, own: Sequence[str]) -> str | None:
+    """The whirl held over more speeds than the other; None for a tie or no whirl class."""
+    if not has_whirl(k, n_blades):
+        return None
+    n_prog, n_regr = own.count("progressive"), own.count("regressive")
+    if n_prog == n_regr:
+        return None
+    return "progressive" if n_prog > n_regr else "regressive"
+
+
+def _repeats(names: Sequence[str]) -> list[list[int]]:
+    """Indices of each name given more than once, by first occurrence."""
+    where: dict[str, list[int]] = {}
+    for i, n in enumerate(names):
+        where.setdefault(n, []).append(i)
+    return [g for g in where.values() if len(g) > 1]
+
+
+def branch_names(branches: Sequence[Branch], speeds_hz: np.ndarray, modes: Sequence[Modes]
+                 ) -> list[str]:
+    """Names of a diagram's branches, unique within it.
+
+    A branch keeps its :attr:`Branch.label_name` where no other branch has the
+    same. Branches that share one are told apart, each step only among those
+    that still share a name:
+
+    1. a branch whose whirl turns once says so in place of its whirl:
+       ``"hub 1 K1 progressive then regressive"`` (a hub whirl mode through
+       Omega = its frequency, next to the mode that stays regressive);
+    2. each gets its frequency at the first speed where most of them are
+       apart (4 significant digits): ``"lag 1 K1 regressive (2.171 Hz at
+       n=0.5 Hz)"``;
+    3. those equal at every speed (exact degeneracy) are numbered in diagram
+       order: ``"flap 1 K2 #1"``, ``"flap 1 K2 #2"``.
+
+    Parameters
+    ----------
+    branches : sequence of Branch
+        The branches, ``whirls`` and ``frequency_hz`` on ``speeds_hz``.
+    speeds_hz : numpy.ndarray
+        Rotor speeds [Hz] of the diagram.
+    modes : sequence of Modes
+        The modes at each speed (for the nodal diameter along each branch).
+
+    Returns
+    -------
+    list of str
+        One name per branch, in the order given.
+    """
+    names = [b.label_name for b in branches]
+    for group in _repeats(names):
+        for i in group:
+            b = branches[i]
+            labels = [modes[s].labels[int(j)] for s, j in enumerate(b.indices)]
+            own = _own_whirls(b.nodal_diameter, labels, b.whirls)
+            runs = [w for j, w in enumerate(own) if j == 0 or w != own[j - 1]]
+            if len(runs) == 2 and has_whirl(b.nodal_diameter, modes[0].n_blades):
+                names[i] = f"{_label_stem(b)} {runs[0]} then {runs[1]}"
+    for group in _repeats(names):
+        text = [[f"{f:.4g}" for f in branches[i].frequency_hz] for i in group]
+        apart = [len({t[s] for t in text}) for s in range(len(speeds_hz))]
+        s = int(np.argmax(apart))
+        if apart[s] > 1:
+            for t, i in zip(text, group, strict=True):
+                names[i] += f" ({t[s]} Hz at n={float(speeds_hz[s]):g} Hz)"
+    for group in _repeats(names):
+        for rank, i in enumerate(group, start=1):
+            names[i] += f" #{rank}"
+    return names

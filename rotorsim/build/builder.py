@@ -286,24 +286,43 @@ def fingerprint(model: mujoco.MjModel) -> str:
     return h.hexdigest()[:16]
 
 
-def omega_max_estimate(rotor: RotorSpec) -> float:
-    """Upper estimate of the highest natural frequency of the chain [rad/s].
+def omega_max_estimate(rotor: RotorSpec, *, damped: bool = False) -> float:
+    """Upper estimate of the spectral radius of the chain's dynamics [rad/s or 1/s].
 
     Twice the frequency of one full segment on its joint spring, per DOF
     kind (the zig-zag mode of a uniform chain), maximised over kinds.
+
+    Parameters
+    ----------
+    rotor : RotorSpec
+        The rotor.
+    damped : bool
+        Include the joint damping (``blade.damping_time`` beta), which an
+        explicit integrator (RK4) must resolve too: the zig-zag mode's
+        fastest root is a + sqrt(a^2 - omega^2), a = 2 beta k / m, once it
+        is overdamped (about 4 beta k / m; -1e4 ... -1e6 1/s for beta = 1e-3 s
+        on stiff axial joints). Semi-implicit Euler integrates joint damping
+        implicitly and needs only the undamped estimate.
     """
     blade = rotor.blade
     seg = blade.length / blade.n_bodies
     m, inertia = _segment_inertia(blade, seg)
     mass_of = {"axial": m, "torsion": inertia[0], "flap": inertia[1], "lag": inertia[2]}
-    return max(2.0 * math.sqrt(blade.joint_stiffness(d) / mass_of[d]) for d in blade.dofs)
+    out = 0.0
+    for d in blade.dofs:
+        k, mass = blade.joint_stiffness(d), mass_of[d]
+        omega = 2.0 * math.sqrt(k / mass)
+        a = 2.0 * blade.damping_time * k / mass if damped else 0.0
+        out = max(out, a + math.sqrt(a * a - omega * omega) if a > omega else omega)
+    return out
 
 
-def sim_timestep(rotor: RotorSpec) -> float:
-    """Time step [s] for the semi-implicit Euler integrator: 0.5 / omega_max.
+def sim_timestep(rotor: RotorSpec, *, damped: bool = False) -> float:
+    """Time step [s] for the integrators: 0.5 / omega_max.
 
     Symplectic Euler is stable for omega*dt < 2; a quarter of that keeps the
     frequency error of the highest modes below 1 % and of the low modes far
-    below (error ~ (omega dt)^2 / 24).
+    below (error ~ (omega dt)^2 / 24). ``damped``: as in
+    :func:`omega_max_estimate` (for RK4).
     """
-    return 0.5 / omega_max_estimate(rotor)
+    return 0.5 / omega_max_estimate(rotor, damped=damped)

@@ -72,6 +72,7 @@ def fe_as_modes(rotor: RotorSpec, speed_hz: float, *, n_modes: int = 20,
         blade_vectors if rotor.n_blades > 1 else None,
         fe.blade_weights if rotor.n_blades > 1 else None,
         hub_kinetic,
+        speed_hz=float(speed_hz),
     )
     return Modes(
         speed_hz=float(speed_hz), method=f"fe-{n_elements}", eigenvalues=np.array(fe.eigenvalues),

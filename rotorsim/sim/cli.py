@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from rotorsim.cliargs import add_model_options, count, number, rotor_from_args
+from rotorsim.cliargs import add_model_options, count, number, output_error, rotor_from_args
 
 __all__ = ["register"]
 
@@ -35,10 +35,13 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
     rotor = rotor_from_args(args)
     out = Path(args.out) if args.out else Path("logs") / f"{rotor.name}-{args.speed:g}hz.mcap"
-    res = simulate(rotor, args.speed, args.duration, spinup_s=args.spinup, hold_s=args.hold,
-                   perturb=args.perturb, dt=args.dt, integrator=args.integrator,
-                   log_every=args.log_every, max_hub_m=args.max_hub,
-                   max_angle_rad=args.max_angle, out=out, progress=not args.quiet)
+    try:
+        res = simulate(rotor, args.speed, args.duration, spinup_s=args.spinup, hold_s=args.hold,
+                       perturb=args.perturb, dt=args.dt, integrator=args.integrator,
+                       log_every=args.log_every, max_hub_m=args.max_hub,
+                       max_angle_rad=args.max_angle, out=out, progress=not args.quiet)
+    except OSError as exc:  # the only file simulate writes is the log
+        raise ValueError(output_error(out, exc)) from None
     summary = {"status": res.status, "reason": res.reason, "log": str(out), "steps": res.steps,
                "dt_s": res.dt, "integrator": res.integrator, "samples": int(res.time.size),
                "end_time_s": float(res.time[-1]), "wall_s": res.wall_s,
@@ -54,26 +57,43 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
-    """Replay a log: growth fit, optional plot and video."""
+    """Replay a log: growth fit, optional plot and video.
+
+    A ``--window`` outside the log, or one too short to fit, is an error
+    (before anything is written); without ``--window`` a log that ends
+    before the perturbation is replayed with a warning and no growth rate.
+    A window that starts in the spin-up or before the perturbation is
+    fitted with a warning. No NaN is ever printed.
+    """
+    from rotorsim.cliargs import save_figure
     from rotorsim.sim.replay import replay
 
     res = replay(args.log, window=args.window, bin_s=args.bin)
+    if args.window is not None and not res.fit.ok:
+        raise ValueError(f"--window {args.window[0]:g},{args.window[1]:g}: {res.fit.note}")
+    for warning in res.fit_warnings():
+        print(f"rotorsim: warning: {warning}", file=sys.stderr)
     if args.plot:
         fig, _ = res.plot()
-        Path(args.plot).parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(args.plot, dpi=120, bbox_inches="tight")
+        save_figure(fig, args.plot, dpi=120)
     if args.video:
-        res.video(args.video, fps=args.fps, speed=args.video_speed)
+        try:
+            res.video(args.video, fps=args.fps, speed=args.video_speed)
+        except OSError as exc:
+            raise ValueError(output_error(args.video, exc)) from None
     if args.json:
-        print(json.dumps(res.to_dict(), indent=1))
+        # allow_nan=False: a NaN that slipped into the summary is an error, not invalid JSON.
+        print(json.dumps(res.to_dict(), indent=1, allow_nan=False))
     else:
-        rate = res.growth_rate_per_s
         t0, t1 = res.fit_window_s
         print(f"{res.path}: {res.rotor.name} at {res.speed_hz:g} Hz, status {res.status}"
               + (" (truncated)" if res.truncated else "")
               + f", {res.time.size} samples over {res.duration_s:.4g} s")
-        print(f"growth rate {rate:.5g} 1/s fitted over {t0:.4g} .. {t1:.4g} s "
-              f"(rms log residual {res.fit.rms_log_residual:.3g})")
+        if res.fit.ok:
+            print(f"growth rate {res.growth_rate_per_s:.5g} 1/s fitted over {t0:.4g} .. "
+                  f"{t1:.4g} s (rms log residual {res.fit.rms_log_residual:.3g})")
+        else:
+            print(f"growth rate not fitted: {res.fit.note}")
         for name in ("plot", "video"):
             if getattr(args, name):
                 print(f"wrote {getattr(args, name)}")

@@ -12,11 +12,7 @@ linear least squares against the peak times; the slope is the growth rate
 
 from __future__ import annotations
 
-import importlib
 import math
-import os
-import shutil
-import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -26,6 +22,7 @@ import numpy as np
 
 from rotorsim.sim.log import LogData, read_log
 from rotorsim.sim.simulate import TrajectoryViews
+from rotorsim.sim.video import find_ffmpeg, iter_frames, render_frames, write_video
 from rotorsim.spec import RotorSpec, loads_toml
 
 __all__ = ["DEFAULT_BIN_S", "GrowthFit", "ReplayResult", "fit_growth", "replay"]
@@ -43,7 +40,8 @@ class GrowthFit:
     Attributes
     ----------
     rate_per_s : float
-        Growth rate sigma [1/s]; NaN when the window held fewer than 3 peaks.
+        Growth rate sigma [1/s]; NaN when there is no fit (fewer than 3 peaks,
+        or a log that ends before the perturbation): ``note`` says why.
     log_amplitude : float
         ln of the envelope [ln m] at the window start t0.
     window_s : tuple of float
@@ -56,6 +54,8 @@ class GrowthFit:
         The peaks [m].
     rms_log_residual : float
         RMS of the residuals of ln(peak) [-] (0.1 = envelope within ~10 %).
+    note : str
+        Why there is no fit (``rate_per_s`` NaN), one line; empty otherwise.
     """
 
     rate_per_s: float
@@ -65,6 +65,19 @@ class GrowthFit:
     peak_times: np.ndarray
     peak_amplitudes: np.ndarray
     rms_log_residual: float
+    note: str = ""
+
+    @classmethod
+    def none(cls, window: tuple[float, float], note: str) -> GrowthFit:
+        """No fit over ``window`` [s], for the reason ``note``."""
+        empty = np.zeros(0)
+        return cls(math.nan, math.nan, (float(window[0]), float(window[1])), math.nan, empty,
+                   empty, math.nan, note)
+
+    @property
+    def ok(self) -> bool:
+        """Whether there is a fit (a finite growth rate)."""
+        return math.isfinite(self.rate_per_s)
 
     def envelope(self, t: np.ndarray | float) -> np.ndarray:
         """The fitted envelope [m] at times ``t`` [s]."""
@@ -112,7 +125,8 @@ def fit_growth(time: np.ndarray, amplitude: np.ndarray, window: tuple[float, flo
     peak_t, peak_a = np.array(pt), np.array(pa)
     if peak_t.size < 3:
         return GrowthFit(math.nan, math.nan, (t0, t1), (t1 - t0) / n_bins, peak_t, peak_a,
-                         math.nan)
+                         math.nan, f"the fit window {t0:g} .. {t1:g} s holds {peak_t.size} "
+                                   "envelope peak(s) above zero; a fit needs 3")
     design = np.column_stack([peak_t - t0, np.ones_like(peak_t)])
     (rate, lna), *_ = np.linalg.lstsq(design, np.log(peak_a), rcond=None)
     resid = np.log(peak_a) - design @ np.array([rate, lna])
@@ -144,6 +158,8 @@ class ReplayResult(TrajectoryViews):
         The log ended before its footer; data up to the last complete chunk.
     speed_hz, dt, perturb_time_s : float
         Rotor speed [Hz], time step [s], perturbation time [s].
+    spinup_end_s : float
+        End of the spin-up ramp [s] (the ``at_speed`` event).
     integrator, perturb : str
         As in the run.
     time, qpos, qvel, hub, tip : numpy.ndarray
@@ -168,6 +184,7 @@ class ReplayResult(TrajectoryViews):
     integrator: str
     perturb: str
     perturb_time_s: float
+    spinup_end_s: float
     time: np.ndarray
     joint_names: tuple[str, ...]
     qpos: np.ndarray
@@ -194,16 +211,47 @@ class ReplayResult(TrajectoryViews):
 
     def refit(self, window: tuple[float, float] | None = None,
               bin_s: float = DEFAULT_BIN_S) -> GrowthFit:
-        """Fit the growth again over another window [s] (default as in :func:`replay`)."""
-        return fit_growth(self.time, self.hub_radius,
-                          window or default_window(self.time, self.perturb_time_s), bin_s)
+        """Fit the growth again over another window [s] (default as in :func:`replay`).
+
+        Raises
+        ------
+        ValueError
+            For a window outside the log's time span.
+        """
+        return _fit(self.time, self.hub_radius, window, bin_s, self.perturb_time_s,
+                    self.truncated)
+
+    def fit_warnings(self) -> list[str]:
+        """Why the fitted rate may not be the rotor's growth (one line each; may be empty).
+
+        A window that starts in the spin-up fits the motion the drive's
+        acceleration excites; one that starts before the perturbation fits
+        round-off (the hub is at rest until then).
+        """
+        t0, t1 = self.fit_window_s
+        if not self.fit.ok:
+            return [f"no growth rate: {self.fit.note}"]
+        if t0 < self.spinup_end_s:
+            return [f"the fit window {t0:.4g} .. {t1:.4g} s starts in the spin-up (0 .. "
+                    f"{self.spinup_end_s:.4g} s), before the perturbation at "
+                    f"{self.perturb_time_s:.4g} s: its rate is not the rotor's growth"]
+        if t0 < self.perturb_time_s:
+            return [f"the fit window {t0:.4g} .. {t1:.4g} s starts before the perturbation at "
+                    f"{self.perturb_time_s:.4g} s: its rate is not the rotor's growth"]
+        return []
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready summary: growth rate, window, duration, status, truncation."""
+        """JSON-ready summary: growth rate, window, duration, status, truncation.
+
+        No NaN: without a fit the rate and residual are None and
+        ``fit_reason`` says why; ``fit_warnings`` as :meth:`fit_warnings`.
+        """
         rate = self.growth_rate_per_s
         return {
             "growth_rate_per_s": rate if math.isfinite(rate) else None,
-            "fit_window_s": list(self.fit_window_s),
+            "fit_reason": self.fit.note or None,
+            "fit_warnings": self.fit_warnings(),
+            "fit_window_s": list(self.fit_window_s) if self.fit.ok else None,
             "duration_s": self.duration_s,
             "status": self.status,
             "truncated": self.truncated,
@@ -266,23 +314,37 @@ class ReplayResult(TrajectoryViews):
             raise ValueError(f"empty time span {t0:g} .. {t1:g} s")
         times = np.arange(t0, t1 + 1e-12, speed / fps)
         idx = np.clip(np.searchsorted(self.time, times), 0, self.time.size - 1)
-        frames = render_frames(self.model, self.qpos[idx], width=width, height=height,
-                               extent=self.rotor.blade.length + self.rotor.blade.root_offset)
+        # Rendered one at a time as the writer takes them: a list of 640 x 480
+        # frames of an 8 s run at 30 fps held 841 MB.
+        frames = iter_frames(self.model, self.qpos[idx], width=width, height=height,
+                             extent=self.rotor.blade.length + self.rotor.blade.root_offset)
         write_video(path, frames, fps, ffmpeg)
         return path
 
 
-def find_ffmpeg() -> str | None:
-    """Path of an ffmpeg executable (PATH, then imageio-ffmpeg), or None."""
-    exe = shutil.which("ffmpeg")
-    if exe:
-        return exe
-    try:
-        import imageio_ffmpeg  # type: ignore[import-not-found]
+def _span_check(time: np.ndarray, window: tuple[float, float]) -> None:
+    """Refuse a fit window [s] that is not within the logged samples."""
+    lo, hi = float(time[0]), float(time[-1])
+    # Half a sample of slack: a run of 8 s logs its last sample at 7.9998 s or 8.0002 s.
+    slack = 0.5 * float(np.median(np.diff(time))) if time.size > 1 else 0.0
+    t0, t1 = float(window[0]), float(window[1])
+    if t0 < lo - slack or t1 > hi + slack:
+        raise ValueError(f"fit window {t0:g} .. {t1:g} s is not within the log's time span "
+                         f"{lo:.4g} .. {hi:.4g} s")
 
-        return str(imageio_ffmpeg.get_ffmpeg_exe())
-    except Exception:
-        return None
+
+def _fit(time: np.ndarray, amplitude: np.ndarray, window: tuple[float, float] | None,
+         bin_s: float, perturb_time_s: float, truncated: bool) -> GrowthFit:
+    """:func:`fit_growth` over ``window``, checked against the span, or the default window."""
+    if window is not None:
+        _span_check(time, window)
+        return fit_growth(time, amplitude, window, bin_s)
+    default = default_window(time, perturb_time_s)
+    if time[-1] <= perturb_time_s:
+        cut = "is truncated: it " if truncated else ""
+        return GrowthFit.none(default, f"the log {cut}ends at {float(time[-1]):.4g} s, before "
+                                       f"the perturbation at {perturb_time_s:.4g} s")
+    return fit_growth(time, amplitude, default, bin_s)
 
 
 def default_window(time: np.ndarray, perturb_time_s: float) -> tuple[float, float]:
@@ -317,8 +379,10 @@ def replay(path: str | Path, *, window: tuple[float, float] | None = None,
     Raises
     ------
     ValueError
-        For a file that is not a (readable) rotorsim log, or a log whose
-        joints do not match its model.
+        For a file that is not a (readable) rotorsim log, a log whose joints
+        do not match its model, or a ``window`` outside the log's time span.
+        A log that ends before the perturbation gives a fit with NaN rate
+        and a ``note`` saying so.
     """
     data: LogData = read_log(path)
     run = data.run
@@ -345,111 +409,20 @@ def replay(path: str | Path, *, window: tuple[float, float] | None = None,
     if data.time.size == 0:
         raise ValueError(f"{data.path}: the log holds no samples")
     hub_r = np.hypot(data.hub[:, 0], data.hub[:, 1])
-    fit = fit_growth(data.time, hub_r, window or default_window(data.time, t_p), bin_s)
+    fit = _fit(data.time, hub_r, window, bin_s, t_p, data.truncated)
+    at_speed = [t for t, kind, _ in data.events if kind == "at_speed"]
+    spinup_end = at_speed[0] if at_speed else float(run.get("spinup_s", 0.0))
     status = data.result.get("status", "unknown")
     return ReplayResult(
         path=data.path, rotor=rotor, model=model, run=run, status=status,
         reason=data.result.get("reason", "log truncated: no result record" if data.truncated
                                else ""),
         truncated=data.truncated, speed_hz=speed, dt=dt, integrator=integrator,
-        perturb=run.get("perturb", ""), perturb_time_s=t_p, time=data.time,
+        perturb=run.get("perturb", ""), perturb_time_s=t_p, spinup_end_s=spinup_end,
+        time=data.time,
         joint_names=data.joint_names, qpos=data.qpos, qvel=data.qvel, hub=data.hub,
         tip=data.tip, events=data.events, fit=fit,
     )
 
 
-def _has_display() -> bool:
-    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
-
-
-def _offscreen_gl() -> None:
-    """Give ``mujoco.Renderer`` an offscreen OpenGL context where none is configured.
-
-    MuJoCo picks its GL backend from ``MUJOCO_GL`` when it is imported. With
-    neither ``MUJOCO_GL`` nor a display, EGL and then OSMesa (Debian package
-    libosmesa6) are tried and the first that opens a context is used.
-    """
-    if os.environ.get("MUJOCO_GL") or _has_display():
-        return
-    from mujoco.rendering.classic import gl_context
-
-    for name in ("egl", "osmesa"):
-        try:
-            module = importlib.import_module(f"mujoco.{name}")
-            ctx = module.GLContext(16, 16)
-            ctx.free()
-        except Exception:
-            continue
-        gl_context.GLContext = module.GLContext
-        os.environ["MUJOCO_GL"] = name
-        return
-    raise ValueError("no offscreen OpenGL for the video: install libosmesa6 (or EGL drivers) "
-                     "and set MUJOCO_GL=osmesa (or egl)")
-
-
-def render_frames(model: mujoco.MjModel, qpos: np.ndarray, *, width: int = 640,
-                  height: int = 480, extent: float = 8.0) -> list[np.ndarray]:
-    """RGB frames (height, width, 3) of the model at each row of ``qpos``.
-
-    Parameters
-    ----------
-    model : mujoco.MjModel
-        The model (its offscreen buffer is at most 1280 x 720).
-    qpos : numpy.ndarray
-        (n_frames, nq) joint positions [m, rad].
-    width, height : int
-        Frame size [pixels].
-    extent : float
-        Rotor radius [m]; sets the camera distance.
-    """
-    if not (0 < width <= model.vis.global_.offwidth and 0 < height <= model.vis.global_.offheight):
-        raise ValueError(f"frame size {width} x {height} must be within "
-                         f"{model.vis.global_.offwidth} x {model.vis.global_.offheight}")
-    _offscreen_gl()
-    data = mujoco.MjData(model)
-    cam = mujoco.MjvCamera()
-    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-    cam.lookat[:] = [0.0, 0.0, 0.0]
-    cam.distance, cam.elevation, cam.azimuth = 2.4 * extent, -35.0, 135.0
-    try:
-        renderer = mujoco.Renderer(model, height, width)
-    except Exception as exc:
-        raise ValueError(f"cannot open the offscreen renderer: {exc}") from None
-    frames = []
-    try:
-        for q in qpos:
-            data.qpos[:] = q
-            mujoco.mj_forward(model, data)
-            renderer.update_scene(data, camera=cam)
-            frames.append(renderer.render().copy())
-    finally:
-        try:
-            renderer.close()
-        except Exception:  # OSMesa contexts may fail to free; harmless
-            pass
-    return frames
-
-
-def write_video(path: Path, frames: list[np.ndarray], fps: float, ffmpeg: str | None) -> None:
-    """Write frames to a ``.gif`` (Pillow) or, with ``ffmpeg``, an ``.mp4`` (H.264)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    if not frames:
-        raise ValueError("no frames to write")
-    if ffmpeg is None:
-        from PIL import Image
-
-        images = [Image.fromarray(f) for f in frames]
-        images[0].save(path, save_all=True, append_images=images[1:],
-                       duration=max(1, round(1000.0 / fps)), loop=0)
-        return
-    h, w = frames[0].shape[:2]
-    cmd = [ffmpeg, "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24",
-           "-s", f"{w}x{h}", "-r", f"{fps:g}", "-i", "-", "-vf",
-           "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", str(path)]
-    proc = subprocess.run(cmd, input=b"".join(f.tobytes() for f in frames),
-                          capture_output=True, check=False)
-    if proc.returncode != 0:
-        raise ValueError(f"ffmpeg failed: {proc.stderr.decode(errors='replace').strip()}")
-
-
-__all__ += ["default_window", "find_ffmpeg", "render_frames", "write_video"]
+__all__ += ["default_window", "find_ffmpeg", "iter_frames", "render_frames", "write_video"]

@@ -421,10 +421,14 @@ def simulate(
         raise ValueError(f"unknown integrator {integrator!r} "
                          f"(choose from {', '.join(INTEGRATORS)})")
     mj_integrator, limit = INTEGRATORS[integrator]
-    dt = sim_timestep(rotor) if dt is None else _check_number("dt", dt, positive=True)
-    if dt * omega_max_estimate(rotor) > limit:
+    # RK4 is explicit in the joint damping too; the Euler family is not.
+    damped = integrator == "rk4"
+    dt = sim_timestep(rotor, damped=damped) if dt is None else _check_number("dt", dt,
+                                                                             positive=True)
+    w_max = omega_max_estimate(rotor, damped=damped)
+    if dt * w_max > limit:
         raise ValueError(f"dt = {dt:g} s is beyond the {integrator} stability limit "
-                         f"{limit:g} / omega_max = {limit / omega_max_estimate(rotor):.3g} s")
+                         f"{limit:g} / omega_max = {limit / w_max:.3g} s")
     n_total = int(round(duration_s / dt))
     if n_total < 1:
         raise ValueError(f"duration_s = {duration_s:g} s is shorter than one step ({dt:g} s)")

@@ -1,0 +1,261 @@
+"""Eigen-solvers for linearised rotors that always answer, or say why not.
+
+Two questions are asked of a state matrix A (x' = A x, x = (q, v)):
+
+- the **lowest oscillatory modes** by frequency (:func:`lowest_modes`), for
+  tables and fans: shift-invert Arnoldi about a point near 0 when the system
+  is large, a Hermitian solver for conservative gyroscopic systems, the dense
+  solver otherwise and whenever Arnoldi fails;
+- the **rightmost eigenvalues** (:func:`rightmost`), for stability: always
+  from the whole spectrum (dense), because with damping the least stable
+  mode need not be among the lowest by frequency, nor among those nearest 0.
+
+Arnoldi fails on these systems in known ways: rigid or zero-frequency modes,
+the speed where a rotating-frame frequency passes through zero, a shift on an
+eigenvalue, degenerate clusters (identical blades at n = 0) split by the
+number of wanted modes. Each attempt is therefore checked (the shift-invert
+factorisation, ARPACK's convergence, that enough oscillatory modes lie
+inside the radius where the result is complete), retried with another shift
+and a larger subspace, and finally replaced by the dense solver.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+import scipy.sparse.linalg
+
+from rotorsim.blas import one_blas_thread
+from rotorsim.errors import EigenError
+
+__all__ = [
+    "DENSE_LIMIT",
+    "GROWTH_THRESHOLD",
+    "NOISE_GROWTH",
+    "REAL_TOL",
+    "EigenSolution",
+    "gyroscopic",
+    "is_oscillatory",
+    "lowest_modes",
+    "rightmost",
+]
+
+#: Growth rate [1/s] above which a mode counts as unstable: well above the
+#: finite-difference noise of neutral modes (:data:`NOISE_GROWTH`).
+GROWTH_THRESHOLD = 1e-4
+#: Noise floor [1/s] of neutral modes' growth rates: measured below 1e-9 1/s
+#: with the exact recovery of the Euler step (docs/linearisation.md); values
+#: below it are printed as 0.
+NOISE_GROWTH = 1e-6
+#: Up to this state size the lowest modes come from the dense solver.
+DENSE_LIMIT = 700
+#: |Im lambda| <= this x |lambda| counts as a real eigenvalue (no oscillation,
+#: damping ratio above 1 - 5e-9). Not 0: nearly equal overdamped roots (blade
+#: damping, one per high mode, all near -1/tau) come out of the solver as
+#: complex pairs with |Im| / |lambda| up to 1e-7, a "frequency" of 1e-5 Hz
+#: that no one could observe.
+REAL_TOL = 1e-4
+#: Shifts [1/s] tried in turn for shift-invert Arnoldi: off zero (a free DOF
+#: has lambda = 0 exactly), off each other, and irrational-looking so that
+#: none sits on an eigenvalue of a real model.
+_SHIFTS = (-1.0e-3, 0.7317, -3.1416e-2)
+#: Arnoldi restarts allowed per attempt before it counts as failed.
+_MAX_RESTARTS = 300
+
+
+@dataclass(frozen=True)
+class EigenSolution:
+    """Eigenpairs of a state matrix, position parts of the vectors.
+
+    Attributes
+    ----------
+    eigenvalues : numpy.ndarray
+        Complex eigenvalues [1/s] found (both members of conjugate pairs).
+    vectors : numpy.ndarray
+        Position parts (n_dof, m) of the eigenvectors, columns as eigenvalues.
+    solver : str
+        ``dense``, ``hermitian`` or ``arnoldi`` (what produced the answer).
+    complete_below : float
+        Every eigenvalue with |lambda| below this [1/s] is in the set
+        (``inf`` for the dense solver).
+    notes : tuple of str
+        What failed on the way (retries, the fallback), for the result.
+    """
+
+    eigenvalues: np.ndarray
+    vectors: np.ndarray
+    solver: str
+    complete_below: float
+    notes: tuple[str, ...] = ()
+
+
+def is_oscillatory(lam: np.ndarray) -> np.ndarray:
+    """True where an eigenvalue has a frequency (Im > 0 beyond round-off)."""
+    return lam.imag > REAL_TOL * (np.abs(lam) + 1e-300)
+
+
+def _dense(matrix: np.ndarray, n_dof: int, vectors: bool = True) -> EigenSolution:
+    try:
+        with one_blas_thread():
+            if vectors:
+                val, vec = scipy.linalg.eig(matrix, check_finite=False)
+                vec = vec[:n_dof]
+            else:
+                val = scipy.linalg.eigvals(matrix, check_finite=False)
+                vec = np.zeros((n_dof, 0), dtype=complex)
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise EigenError(f"dense eigen-solver failed: {exc}") from None
+    if not np.all(np.isfinite(val)):
+        raise EigenError("dense eigen-solver returned non-finite eigenvalues "
+                         "(the linearised system holds NaN or inf)")
+    return EigenSolution(val, vec, "dense", float("inf"))
+
+
+def _arnoldi(matrix: np.ndarray, n_dof: int, k: int, sigma: float) -> EigenSolution:
+    size = matrix.shape[0]
+    ncv = min(size - 1, max(2 * k + 1, k + 40))
+    v0 = np.ones(size) / np.sqrt(size)  # fixed start vector: reproducible results
+    with one_blas_thread():
+        val, vec = scipy.sparse.linalg.eigs(matrix, k=k, sigma=sigma, which="LM", v0=v0,
+                                            ncv=ncv, maxiter=_MAX_RESTARTS)
+    if not np.all(np.isfinite(val)):
+        raise ArithmeticError("non-finite eigenvalues")
+    # ARPACK returns the k eigenvalues nearest sigma: every eigenvalue inside
+    # the k-th distance is in the set; |lambda| < that distance - |sigma| is
+    # then certainly inside.
+    radius = float(np.max(np.abs(val - sigma))) - abs(sigma)
+    return EigenSolution(val, vec[:n_dof], "arnoldi", radius)
+
+
+def lowest_modes(matrix: np.ndarray, n_dof: int, n_want: int, *,
+                 conservative: EigenSolution | None = None) -> EigenSolution:
+    """Eigenpairs holding at least the ``n_want`` lowest oscillatory modes.
+
+    Parameters
+    ----------
+    matrix : numpy.ndarray
+        State matrix (2 n_dof x 2 n_dof) [1/s], state (q, v).
+    n_dof : int
+        Number of DOFs n (the position part of the state).
+    n_want : int
+        Oscillatory modes wanted (each conjugate pair counts once).
+    conservative : EigenSolution, optional
+        An answer already found by a structure-exploiting solver (used as is).
+
+    Returns
+    -------
+    EigenSolution
+        All eigenvalues found; the oscillatory ones below ``complete_below``
+        are complete. Raises :class:`~rotorsim.errors.EigenError` only when
+        the dense solver fails too.
+    """
+    if conservative is not None:
+        return conservative
+    size = matrix.shape[0]
+    if size <= DENSE_LIMIT or 2 * n_want + 10 >= size - 2:
+        return _dense(matrix, n_dof)
+    notes: list[str] = []
+    k = 2 * n_want + 10
+    for attempt, sigma in enumerate(_SHIFTS):
+        if k >= size - 2:
+            break
+        try:
+            sol = _arnoldi(matrix, n_dof, k, sigma)
+        except (scipy.sparse.linalg.ArpackNoConvergence, scipy.sparse.linalg.ArpackError,
+                RuntimeError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
+            notes.append(f"arnoldi (k={k}, shift {sigma:g}) failed: "
+                         f"{type(exc).__name__}: {str(exc).splitlines()[0][:80]}")
+            k = min(2 * k, size - 3)
+            continue
+        lam = sol.eigenvalues
+        inside = is_oscillatory(lam) & (np.abs(lam) <= sol.complete_below)
+        if int(inside.sum()) >= n_want:
+            return EigenSolution(lam, sol.vectors, "arnoldi", sol.complete_below,
+                                 tuple(notes))
+        # Real (overdamped) eigenvalues near 0 crowd the oscillatory ones out:
+        # a larger subspace reaches further.
+        notes.append(f"arnoldi (k={k}) found {int(inside.sum())} of {n_want} "
+                     f"oscillatory modes; attempt {attempt + 2} with a larger subspace")
+        k = min(2 * k, size - 3)
+    dense = _dense(matrix, n_dof)
+    notes.append("fell back to the dense solver")
+    return EigenSolution(dense.eigenvalues, dense.vectors, "dense", dense.complete_below,
+                         tuple(notes))
+
+
+def rightmost(matrix: np.ndarray, n_dof: int, count: int = 1, *, vectors: bool = False
+              ) -> EigenSolution:
+    """The ``count`` eigenvalues of largest real part, from the whole spectrum.
+
+    A real eigenvalue and a conjugate pair each count once (the member with
+    Im >= 0 is kept). Dense on purpose: no subset ordered by frequency or by
+    distance to a shift is guaranteed to hold the least stable mode of a
+    damped system (overdamped modes at -1e4 ... -1e6 1/s crowd the lowest
+    ones, and high-frequency modes can be the unstable ones).
+
+    Parameters
+    ----------
+    matrix : numpy.ndarray
+        State matrix [1/s].
+    n_dof : int
+        Number of DOFs (position part of the state).
+    count : int
+        Eigenvalues returned, rightmost first.
+    vectors : bool
+        Also return the position parts of their eigenvectors.
+    """
+    sol = _dense(matrix, n_dof, vectors=vectors)
+    lam = sol.eigenvalues
+    upper = lam.imag >= -REAL_TOL * (np.abs(lam) + 1e-300)
+    idx = np.nonzero(upper)[0]
+    # Ties (neutral modes) broken by frequency, so the choice is reproducible.
+    order = idx[np.lexsort((lam[idx].imag, -lam[idx].real))][:count]
+    vec = sol.vectors[:, order] if vectors else sol.vectors
+    return EigenSolution(lam[order], vec, "dense", float("inf"))
+
+
+#: Relative size of the symmetric part of C (damping) and the skew part of K
+#: (circulatory forces) below which a system is taken as conservative
+#: gyroscopic; the finite-difference noise measured is 5e-9 and 2e-8 (blade),
+#: 8e-6 on K with a stiff hub.
+_SYM_TOL_C, _SYM_TOL_K = 1e-7, 2e-5
+
+
+def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int
+               ) -> EigenSolution | None:
+    """Eigen-solution of M q'' + G q' + K q = 0 with G skew and K positive definite.
+
+    Such a system is neutrally stable; with x = (q', q) it reads
+    B x' + A x = 0, B = diag(M, K) positive definite and A = [[G, K], [-K, 0]]
+    skew, so lambda = i omega with omega the real eigenvalues of the
+    Hermitian pencil (i A, B): a Hermitian solver for the lowest ``n_want``
+    only, about twice as fast as the general one (and its growth rates are 0,
+    not noise). Returns None for any other system (damped, circulatory,
+    indefinite K: gyroscopically stabilised or unstable), which then takes
+    the general path.
+    """
+    stiff = -mass @ state[n:, :n]
+    damp = -mass @ state[n:, n:]
+    scale_c = np.linalg.norm(damp)
+    if scale_c > 0 and np.linalg.norm(damp + damp.T) > _SYM_TOL_C * scale_c:
+        return None
+    if np.linalg.norm(stiff - stiff.T) > _SYM_TOL_K * np.linalg.norm(stiff):
+        return None
+    k_sym = 0.5 * (stiff + stiff.T)
+    try:
+        np.linalg.cholesky(k_sym)
+    except np.linalg.LinAlgError:
+        return None
+    g = 0.5 * (damp - damp.T)
+    zero = np.zeros((n, n))
+    a = np.block([[g, k_sym], [-k_sym, zero]])
+    b = np.block([[0.5 * (mass + mass.T), zero], [zero, k_sym]])
+    k = min(n_want + 10, n)
+    with one_blas_thread():
+        omega, vec = scipy.linalg.eigh(1j * a, b, subset_by_index=[n, n + k - 1],
+                                       driver="gvx", check_finite=False)
+    # Only the lowest k of the whole spectrum: complete below the next one.
+    return EigenSolution(1j * omega, vec[n:], "hermitian", float(omega[-1]) if k < n else
+                         float("inf"))

@@ -1,0 +1,169 @@
+"""Mode and branch labels: whirl only where it exists, unique branch names (docs/labels.md)."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections import Counter
+
+import numpy as np
+import pytest
+
+from rotorsim import load_case
+from rotorsim.analysis.classify import ModeLabel, label_modes
+from rotorsim.analysis.fan import fan
+from rotorsim.analysis.modal import Modes
+from rotorsim.analysis.track import Branch, branch_names, track
+
+N_BLADES = 4
+PSI = 2 * np.pi * np.arange(N_BLADES) / N_BLADES
+
+
+def _wave(k: int) -> np.ndarray:
+    """Blade parts (N, 1) of the wave exp(i (w t - k psi)): progressive for k > 0."""
+    return np.exp(-1j * k * PSI)[:, None]
+
+
+def _label(k: int | None, whirl: str | None = None, family: str = "lag") -> ModeLabel:
+    return ModeLabel(family=family, order=1, nodal_diameter=k, shares={family: 1.0},
+                     whirl=whirl)
+
+
+def _modes(speed_hz: float, labels: list[ModeLabel], freqs_hz: list[float]) -> Modes:
+    """Synthetic modes: one orthogonal shape per mode, the same at every speed."""
+    m = len(labels)
+    return Modes(speed_hz=speed_hz, method="synthetic",
+                 eigenvalues=2j * np.pi * np.asarray(freqs_hz, dtype=float),
+                 dof_names=tuple(f"q{i}" for i in range(m)), shapes=np.eye(m, dtype=complex),
+                 labels=tuple(labels), n_blades=N_BLADES, fingerprint="")
+
+
+def _branch(freqs_hz: list[float], whirls: tuple[str | None, ...], k: int | None = 1,
+            whirl: str | None = "regressive", family: str = "hub") -> Branch:
+    n = len(freqs_hz)
+    return Branch(family=family, order=1, nodal_diameter=k, whirl=whirl,
+                  frequency_hz=np.asarray(freqs_hz, dtype=float), growth_rate_per_s=np.zeros(n),
+                  ambiguous=np.zeros(n, dtype=bool), indices=np.zeros(n, dtype=int),
+                  whirls=whirls)
+
+
+# --- per mode: whirl only for 0 < K < N/2 and a turning rotor ---------------------------
+
+
+def test_label_modes_whirl_only_for_travelling_classes():
+    vectors = np.array([_wave(0), _wave(1), _wave(-1), _wave(2)])
+    labels = label_modes(np.array([1.0, 2.0, 2.0, 3.0]), {"lag": np.ones(4)}, vectors,
+                         np.ones(1))
+    assert [(lab.nodal_diameter, lab.whirl) for lab in labels] == [
+        (0, None), (1, "progressive"), (1, "regressive"), (2, None)]
+
+
+def test_label_modes_no_whirl_at_rest():
+    # The degenerate 1K pair at n = 0: symmetry_adapt hands one progressive and
+    # one regressive wave, but at rest neither direction is distinguished.
+    vectors = np.array([_wave(1), _wave(-1)])
+    labels = label_modes(np.array([2.0, 2.0]), {"lag": np.ones(2)}, vectors, np.ones(1),
+                         speed_hz=0.0)
+    assert [lab.whirl for lab in labels] == [None, None]
+    assert [(lab.nodal_diameter, lab.order) for lab in labels] == [(1, 1), (1, 1)]
+
+
+# --- per branch --------------------------------------------------------------------------
+
+
+def test_branch_of_half_n_has_no_whirl_and_rest_gives_none():
+    speeds = [0.0, 1.0, 2.0, 3.0]
+    # Mode 0 starts K2 (= N/2) and is labelled K1 progressive at two speeds (a
+    # hand-over); mode 1 is K1, "progressive" at rest as modal.py labels it today.
+    per_speed = [
+        [_label(2), _label(1, "progressive")],
+        [_label(1, "progressive"), _label(1, "regressive")],
+        [_label(1, "progressive"), _label(1, "regressive")],
+        [_label(2), _label(1, "regressive")],
+    ]
+    diagram = track("synthetic", speeds, [_modes(s, labs, [1.0, 2.0])
+                                          for s, labs in zip(speeds, per_speed, strict=True)],
+                    n_branches=2)
+    half, cyclic = diagram.branches
+    assert half.nodal_diameter == 2 and half.whirl is None and half.name == "lag 1 K2"
+    assert cyclic.whirls == (None, "regressive", "regressive", "regressive")
+    assert cyclic.whirl == "regressive"
+
+
+def test_branch_whirl_tie_is_none():
+    speeds = [0.0, 1.0, 2.0]
+    per_speed = [[_label(1)], [_label(1, "progressive")], [_label(1, "regressive")]]
+    diagram = track("synthetic", speeds, [_modes(s, labs, [2.0])
+                                          for s, labs in zip(speeds, per_speed, strict=True)])
+    (b,) = diagram.branches
+    assert b.whirl is None and b.name == "lag 1 K1"
+
+
+def test_branch_names_tell_apart_whirl_frequency_then_number():
+    speeds = np.array([0.0, 0.5, 1.0])
+    modes = [_modes(s, [_label(1, "regressive", "hub")] * 6, [1.0] * 6) for s in speeds]
+    branches = [
+        _branch([1.0, 0.5, 0.2], (None, "progressive", "regressive")),  # turns once
+        _branch([1.0, 1.5, 2.0], (None, "regressive", "regressive")),
+        _branch([1.0, 1.5, 2.0], (None, "regressive", "regressive"), family="lag"),
+        _branch([1.0, 2.5, 3.0], (None, "regressive", "regressive"), family="lag"),
+        _branch([4.0, 4.0, 4.0], (None, None, None), k=2, whirl=None, family="flap"),
+        _branch([4.0, 4.0, 4.0], (None, None, None), k=2, whirl=None, family="flap"),
+        _branch([5.0, 5.0, 5.0], (None, "regressive", "regressive"), family="torsion"),
+    ]
+    assert branch_names(branches, speeds, modes) == [
+        "hub 1 K1 progressive then regressive",
+        "hub 1 K1 regressive",
+        "lag 1 K1 regressive (1.5 Hz at n=0.5 Hz)",
+        "lag 1 K1 regressive (2.5 Hz at n=0.5 Hz)",
+        "flap 1 K2 #1",
+        "flap 1 K2 #2",
+        "torsion 1 K1 regressive",
+    ]
+
+
+# --- real fans ---------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def soft_fan():
+    # The brief's `rotorsim fan rotor4-soft --bodies 8 --dofs flap,lag
+    # --speeds 0:5.5:0.25 --modes 12`: two "hub 1 K1 regressive" before.
+    rotor = load_case("rotor4-soft").with_bodies(8).with_dofs(("flap", "lag"))
+    return fan(rotor, np.round(np.arange(0.0, 5.51, 0.25), 6), n_modes=12, workers=1)
+
+
+def _assert_unique(diagram):
+    names = [b.name for b in diagram.branches]
+    assert not [n for n, c in Counter(names).items() if c > 1], names
+    assert [b["name"] for b in diagram.to_dict()["branches"]] == names
+
+
+def test_soft_fan_names_unique_and_say_what_differs(soft_fan):
+    _assert_unique(soft_fan)
+    names = [b.name for b in soft_fan.branches]
+    hub = [n for n in names if n.startswith("hub 1 K1")]
+    assert sorted(hub) == ["hub 1 K1 progressive then regressive", "hub 1 K1 regressive"]
+    # Names that were unique keep their form (users select them with --branch).
+    assert {"flap 1 K0", "lag 1 K0", "lag 1 K1 regressive", "lag 1 K1 progressive"} <= set(names)
+
+
+def test_soft_fan_whirl_none_at_rest_and_for_k0_and_half_n(soft_fan):
+    assert soft_fan.speeds_hz[0] == 0.0
+    for b in soft_fan.branches:
+        assert b.whirls[0] is None, b.name
+        if b.nodal_diameter in (0, N_BLADES // 2):
+            assert b.whirl is None, b.name
+        else:
+            # Starting at rest, the whirl comes from the turning speeds.
+            assert b.whirl in ("progressive", "regressive"), b.name
+
+
+def test_three_blade_fan_names_unique():
+    # Two "lag 1 K1 regressive" before: a hub-coupled mode and the lag mode
+    # both count as 1st 1K regressive lag at 0.5 Hz.
+    rotor = load_case("rotor4-soft").with_bodies(8).with_dofs(("flap", "lag"))
+    rotor = dataclasses.replace(rotor, n_blades=3)
+    diagram = fan(rotor, np.round(np.arange(0.5, 5.51, 0.5), 6), n_modes=12, workers=1)
+    _assert_unique(diagram)
+    lag = sorted(b.name for b in diagram.branches if b.name.startswith("lag 1 K1 regressive"))
+    assert len(lag) == 2 and all(n.endswith("at n=0.5 Hz)") for n in lag), lag
