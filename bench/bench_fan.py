@@ -23,10 +23,10 @@ def run(rotor, speeds, n_modes: int, workers: int) -> dict:
     t = time.perf_counter()
     diagram = fan(rotor, speeds, n_modes=n_modes, workers=workers)
     wall = time.perf_counter() - t
-    timing = [m.extra.get("timing", {}) for m in diagram.modes]
-    eq = sum(x.get("equilibrium", 0.0) for x in timing)
-    lin = sum(x.get("linearise", 0.0) for x in timing)
-    eig = sum(x.get("eigen", 0.0) for x in timing)
+    timing = [m.timing for m in diagram.modes if m.timing is not None]
+    eq = sum(x.equilibrium for x in timing)
+    lin = sum(x.linearise for x in timing)
+    eig = sum(x.eigen for x in timing)
     # Compute time is spread over the workers; what is left of the wall
     # time is start-up, transfer and the tracking (done in this process).
     t0 = time.perf_counter()

@@ -11,7 +11,9 @@ A rotor is described by four dataclasses, innermost first:
 
 All of them are immutable, refuse invalid values with :class:`SpecError`
 naming the field and the value, and round-trip through TOML
-(:func:`load_toml`, :func:`dump_toml`).
+(:func:`load_toml`, :func:`dump_toml`). What follows from a description
+by physics -- the rigid rotor's inertia, the hub springs of a hub given as
+frequencies -- is the builder's: :mod:`rotorsim.build.physics`.
 """
 
 from __future__ import annotations
@@ -21,6 +23,8 @@ import sys
 from dataclasses import MISSING, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
+
+import tomli_w
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -266,8 +270,9 @@ class HubSpec:
 
     The stiffness of each DOF is given either as a frequency ``c`` [Hz] (the
     paper's convention: k_i = (2 pi c_i)^2 m_i with m_i the generalised mass
-    of the rigid rotor moved in DOF i alone) or directly as ``stiffness``;
-    exactly one of the two must be set. A DOF whose value is ``inf`` is
+    of the rigid rotor moved in DOF i alone, computed by
+    :func:`rotorsim.build.physics.hub_stiffness`) or directly as
+    ``stiffness``; exactly one of the two must be set. A DOF whose value is ``inf`` is
     rigid (no joint). Order of both: x, y, z, rx, ry, rz.
 
     Parameters
@@ -361,57 +366,6 @@ class RotorSpec:
             raise SpecError(f"rotor.name must be a non-empty string, got {self.name!r}")
         if not isinstance(self.description, str):
             raise SpecError(f"rotor.description must be a string, got {self.description!r}")
-
-    def rigid_inertia(self) -> tuple[float, tuple[float, float, float]]:
-        """Mass [kg] and inertia diagonal [kg m^2] of the rigid rotor about the hub node.
-
-        Blades rigid, hub node mass and inertia included; the axes are the
-        rotating hub axes with blade 0 along x, the rotor plane
-        ``hub.shaft_offset`` above the node.
-        """
-        b = self.blade
-        s = b.section
-        mu = s.mass_per_length
-        r0, r1 = b.root_offset, b.root_offset + b.length
-        height = self.hub.shaft_offset if self.hub is not None else 0.0
-        m_blade = mu * b.length
-        ir2 = mu * (r1**3 - r0**3) / 3.0  # integral of mu r^2 dr
-        ixx = iyy = izz = 0.0
-        for k in range(self.n_blades):
-            psi = 2.0 * math.pi * k / self.n_blades
-            c, sn = math.cos(psi), math.sin(psi)
-            # Section rotary inertia: rho*J about the blade axis, rho*I_flap
-            # about the in-plane normal, rho*I_lag about z.
-            sec_xx = b.length * (s.rot_inertia_polar * c * c + s.rot_inertia_flap * sn * sn)
-            sec_yy = b.length * (s.rot_inertia_polar * sn * sn + s.rot_inertia_flap * c * c)
-            ixx += ir2 * sn * sn + m_blade * height**2 + sec_xx
-            iyy += ir2 * c * c + m_blade * height**2 + sec_yy
-            izz += ir2 + b.length * s.rot_inertia_lag
-        mass = self.n_blades * m_blade
-        if self.hub is not None:
-            mass += self.hub.mass
-            ixx += self.hub.inertia[0]
-            iyy += self.hub.inertia[1]
-            izz += self.hub.inertia[2]
-        return mass, (ixx, iyy, izz)
-
-    def hub_stiffness(self) -> tuple[float, ...]:
-        """Stiffness of the six hub springs [N/m, N m/rad]; ``inf`` = rigid DOF.
-
-        From ``hub.frequencies`` c_i by k_i = (2 pi c_i)^2 m_i, where m_i is
-        the generalised mass of the rigid rotor moved in DOF i alone
-        (:meth:`rigid_inertia`); otherwise ``hub.stiffness`` as given.
-        """
-        if self.hub is None:
-            return (math.inf,) * 6
-        if self.hub.stiffness is not None:
-            return self.hub.stiffness
-        mass, inertia = self.rigid_inertia()
-        gen = (mass, mass, mass, *inertia)
-        return tuple(
-            math.inf if c == math.inf else (2.0 * math.pi * c) ** 2 * m
-            for c, m in zip(self.hub.frequencies, gen, strict=True)
-        )
 
     def with_bodies(self, n_bodies: int) -> RotorSpec:
         """The same rotor with ``n_bodies`` rigid bodies per blade."""
@@ -535,38 +489,14 @@ def rotor_from_dict(d: dict[str, Any]) -> RotorSpec:
     return RotorSpec(blade=blade, hub=hub, **kwargs)
 
 
-def _toml_value(v: Any) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        return repr(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
-    if isinstance(v, (list, tuple)):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
-    raise TypeError(f"cannot write {v!r} to TOML")
-
-
-def _toml_table(prefix: str, d: dict[str, Any], lines: list[str]) -> None:
-    subtables = {k: v for k, v in d.items() if isinstance(v, dict)}
-    if prefix:
-        lines.append(f"\n[{prefix}]")
-    for k, v in d.items():
-        if not isinstance(v, dict):
-            lines.append(f"{k} = {_toml_value(v)}")
-    for k, v in subtables.items():
-        _toml_table(f"{prefix}.{k}" if prefix else k, v, lines)
-
-
 def dumps_toml(rotor: RotorSpec) -> str:
-    """The rotor as TOML text (deterministic; floats written exactly)."""
-    lines: list[str] = []
-    _toml_table("", rotor_to_dict(rotor), lines)
-    return "\n".join(lines).lstrip("\n") + "\n"
+    """The rotor as TOML text.
+
+    Deterministic for one tomli-w version (keys in :func:`rotor_to_dict`'s
+    order), and exact: tomli-w writes floats with ``repr``, so the text
+    parses back to the same rotor (``inf`` included).
+    """
+    return tomli_w.dumps(rotor_to_dict(rotor))
 
 
 def dump_toml(rotor: RotorSpec, path: str | Path) -> None:

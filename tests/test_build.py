@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from pathlib import Path
 
 import mujoco
@@ -12,6 +14,7 @@ from rotorsim import build_model, load_case, to_xml
 from rotorsim.build import blade_layout, omega_max_estimate, sim_timestep
 from rotorsim.build.__main__ import write_all
 from rotorsim.build.names import parse_dof
+from rotorsim.build.physics import hub_stiffness, rigid_inertia
 from rotorsim.cases import case_names
 from rotorsim.examples import princeton_blade, princeton_rotor
 
@@ -37,8 +40,7 @@ def test_mjcf_loads_and_steps_without_warning(case):
 
 
 def test_xml_is_deterministic(tmp_path):
-    rotor = princeton_rotor(n_bodies=4)
-    assert to_xml(rotor) == to_xml(rotor)
+    # Two independent writes of every case: same bytes.
     a, b = write_all(tmp_path / "a"), write_all(tmp_path / "b")
     assert [p.read_bytes() for p in a] == [p.read_bytes() for p in b]
 
@@ -64,10 +66,23 @@ def test_mass_and_inertia_match_the_beam():
     mujoco.mj_forward(model, data)
     full = np.zeros((model.nv, model.nv))
     mujoco.mj_fullM(model, data, full)
-    mass, inertia = rotor.rigid_inertia()
+    mass, inertia = rigid_inertia(rotor)
     # Generalised masses of the hub DOFs are the rigid rotor's (NOTES).
     np.testing.assert_allclose(np.diag(full)[1:4], mass, rtol=1e-6, atol=0)
     np.testing.assert_allclose(np.diag(full)[4:7], inertia, rtol=1e-5, atol=0)
+
+
+def test_hub_stiffness_convention():
+    """Hub frequencies c_i become k_i = (2 pi c_i)^2 m_i with the rigid rotor's m_i."""
+    rotor = princeton_rotor()
+    mass, (ixx, iyy, izz) = rigid_inertia(rotor)
+    assert mass == pytest.approx(4 * 27.96 * 8.0, rel=1e-12, abs=0)
+    # Four blades: I_zz = 4 mu L^3/3 + section terms, I_xx = I_yy = I_zz / 2 + ...
+    assert izz == pytest.approx(4 * (27.96 * 8.0**3 / 3 + 8.0 * 0.0932), rel=1e-9, abs=0)
+    k = hub_stiffness(rotor)
+    assert k[0] == pytest.approx((2 * math.pi * 20.0) ** 2 * mass, rel=1e-12, abs=0)
+    assert k[5] == pytest.approx((2 * math.pi * 50.0) ** 2 * izz, rel=1e-12, abs=0)
+    assert hub_stiffness(dataclasses.replace(rotor, hub=None)) == (math.inf,) * 6
 
 
 def test_hencky_layout():

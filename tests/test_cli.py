@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 
 import pytest
 
 from rotorsim.cli import main
 from rotorsim.reference.tables import read_table
+from rotorsim.validate import MBS_SPIN_RTOL
 
 
 def test_modes_json(capsys):
@@ -26,11 +29,32 @@ def test_modes_json(capsys):
                                                   rel=6e-3, abs=0)
 
 
-def test_modes_table(capsys):
-    assert main(["modes", "princeton-blade", "--speed", "6", "--modes", "4"]) == 0
-    out = capsys.readouterr().out
-    assert "lag" in out and "3.4196" in out
-    assert len(out.strip().splitlines()) == 2 + 1 + 4
+@pytest.fixture(scope="module")
+def blade_table_n6() -> str:
+    """What ``rotorsim modes princeton-blade --speed 6 --modes 4`` prints (32 bodies)."""
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        assert main(["modes", "princeton-blade", "--speed", "6", "--modes", "4"]) == 0
+    return buf.getvalue()
+
+
+def test_modes_table(blade_table_n6):
+    lines = blade_table_n6.strip().splitlines()
+    assert len(lines) == 2 + 1 + 4
+    # Each printed row against the paper's Table 9 (SIMPACK, 32 bodies), with
+    # the tolerance of `rotorsim validate`.
+    simpack = {(r.family, r.order): r.simpack_hz for r in read_table("table9_blade_n6")}
+    for line in lines[3:]:
+        _, family, order, freq = line.split()[:4]
+        assert float(freq) == pytest.approx(simpack[(family, int(order))], rel=MBS_SPIN_RTOL,
+                                            abs=0), line
+
+
+@pytest.mark.regression
+def test_modes_table_digits(blade_table_n6):
+    # Regression: rotorsim's own printed lag 1 frequency to the last digit
+    # (SIMPACK: 3.4219 Hz, GYRBLAD 3.4146 Hz); the paper is checked above.
+    assert "lag            1       3.4196" in blade_table_n6
 
 
 def test_build_writes_loadable_file(tmp_path, capsys):

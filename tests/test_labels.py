@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from rotorsim import load_case
-from rotorsim.analysis.classify import ModeLabel, label_modes
 from rotorsim.analysis.fan import fan
-from rotorsim.analysis.modal import Modes
 from rotorsim.analysis.track import Branch, branch_names, track
+from rotorsim.common.labels import ModeLabel, label_modes
+from rotorsim.common.modes import Modes
 
 N_BLADES = 4
 PSI = 2 * np.pi * np.arange(N_BLADES) / N_BLADES
@@ -34,7 +34,7 @@ def _modes(speed_hz: float, labels: list[ModeLabel], freqs_hz: list[float]) -> M
     return Modes(speed_hz=speed_hz, method="synthetic",
                  eigenvalues=2j * np.pi * np.asarray(freqs_hz, dtype=float),
                  dof_names=tuple(f"q{i}" for i in range(m)), shapes=np.eye(m, dtype=complex),
-                 labels=tuple(labels), n_blades=N_BLADES, fingerprint="")
+                 labels=tuple(labels), n_blades=N_BLADES, fingerprint="", weights=np.ones(m))
 
 
 def _branch(freqs_hz: list[float], whirls: tuple[str | None, ...], k: int | None = 1,

@@ -39,9 +39,9 @@ from rotorsim.reference.double_pendulum import (
     double_pendulum_frequencies,
     double_pendulum_matrices,
     equilibrium_stretch,
-    fit_table6,
-    read_table6,
 )
+from rotorsim.reference.fit import fit_table6
+from rotorsim.reference.tables import read_table6
 
 
 def _mujoco_frequencies(rotor: rotorsim.RotorSpec, speed_hz: float, n: int) -> np.ndarray:

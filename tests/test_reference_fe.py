@@ -1,5 +1,8 @@
 """Tests of the GYRBLAD-equivalent rotating-beam FE (rotorsim.reference.beam_fe).
 
+:func:`fe_modes` returns the shared :class:`rotorsim.common.modes.Modes`: a
+blade's own vectors are its columns of ``shapes`` (after the six hub DOFs).
+
 The published GYRBLAD columns are printed to 4 decimals, so a faithful model
 lands within 0.5e-4 Hz of every printed value; the assertions use
 atol = 0.5e-4 + 2e-6 Hz (rtol = 0) and the brief's 1e-4 Hz.
@@ -16,8 +19,9 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
+from rotorsim.build.physics import rigid_inertia
+from rotorsim.common.modes import Modes
 from rotorsim.reference.beam_fe import (
-    FEModes,
     converged_blade_frequencies,
     dominant_kinds,
     fe_assemble,
@@ -54,19 +58,38 @@ def _gyrblad(name: str) -> np.ndarray:
 
 
 @pytest.fixture(scope="module")
-def rotor_n0() -> FEModes:
+def rotor_n0() -> Modes:
     return fe_modes(ROTOR4, 0.0, n_modes=38)
 
 
 @pytest.fixture(scope="module")
-def rotor_n6() -> FEModes:
+def rotor_n6() -> Modes:
     return fe_modes(ROTOR4, 6.0, n_modes=38)
 
 
-def _nodal_diameter(modes: FEModes, i: int) -> int:
+def _n_hub(modes: Modes) -> int:
+    return sum(n.startswith("hub/") for n in modes.dof_names)
+
+
+def _blade_vectors(modes: Modes) -> np.ndarray:
+    """(n_modes, n_blades, n_blade_dofs): each blade's own DOFs of every mode."""
+    return modes.shapes[:, _n_hub(modes):].reshape(len(modes), modes.n_blades, -1)
+
+
+def _blade_weights(modes: Modes) -> np.ndarray:
+    """(n_blade_dofs,): one blade's part of the energy weights (the same for all)."""
+    return modes.weights[_n_hub(modes):].reshape(modes.n_blades, -1)[0]
+
+
+def _hub_vectors(modes: Modes) -> np.ndarray | None:
+    """(n_modes, 6) hub DOFs of the modes, None without a hub."""
+    return modes.shapes[:, :_n_hub(modes)] if _n_hub(modes) else None
+
+
+def _nodal_diameter(modes: Modes, i: int) -> int:
     """Dominant nodal diameter of mode i from the blade-to-blade DFT."""
-    spec = np.fft.fft(modes.blade_vectors[i], axis=0)
-    energy = np.sum(modes.blade_weights * np.abs(spec) ** 2, axis=1)
+    spec = np.fft.fft(_blade_vectors(modes)[i], axis=0)
+    energy = np.sum(_blade_weights(modes) * np.abs(spec) ** 2, axis=1)
     k = int(np.argmax(energy))
     n = spec.shape[0]
     return min(k, n - k)
@@ -88,7 +111,7 @@ def test_single_blade_matches_gyrblad(table: str, speed: float) -> None:
     assert dominant_kinds(modes) == families
 
 
-def test_rotor_n0_matches_gyrblad(rotor_n0: FEModes) -> None:
+def test_rotor_n0_matches_gyrblad(rotor_n0: Modes) -> None:
     expected = _gyrblad("table8_rotor4_n0")
     err = np.abs(rotor_n0.frequencies_hz - expected)
     good = np.ones(expected.size, bool)
@@ -100,18 +123,21 @@ def test_rotor_n0_matches_gyrblad(rotor_n0: FEModes) -> None:
             assert _nodal_diameter(rotor_n0, i) == nds[i], f"row {i + 1}"
 
 
-def test_rotor_n0_garbled_torsion_rows(rotor_n0: FEModes) -> None:
+def test_rotor_n0_garbled_torsion_rows(rotor_n0: Modes) -> None:
     """Rows 31-34: the FE gives an ND1 pair at 43.17044 Hz and ND0/ND2 at 43.17382 Hz.
 
     ND0 and ND2 torsion exert no hub reaction, so they equal the clamped
     blade's first torsion (Table 7: 43.1738); the printed 43.1725 is garbled.
     """
     f = rotor_n0.frequencies_hz[30:34]
-    np.testing.assert_allclose(f, [43.170443, 43.170443, 43.173823, 43.173823],
-                               rtol=0, atol=2e-6)
+    # Two degenerate pairs; ND0/ND2 at Table 7's printed torsion (row 8).
+    np.testing.assert_allclose(f[1], f[0], rtol=1e-9, atol=0)
+    np.testing.assert_allclose(f[3], f[2], rtol=1e-9, atol=0)
+    torsion = float(_table("table7_blade_n0")[7]["gyrblad_hz"])
+    np.testing.assert_allclose(f[2:], torsion, rtol=0, atol=PRINT_ATOL)
     # nodal diameters of the two degenerate pairs (blade-to-blade DFT energy)
-    spec = np.fft.fft(rotor_n0.blade_vectors[30:34], axis=1)
-    energy = np.sum(rotor_n0.blade_weights * np.abs(spec) ** 2, axis=2)  # (4 modes, k)
+    spec = np.fft.fft(_blade_vectors(rotor_n0)[30:34], axis=1)
+    energy = np.sum(_blade_weights(rotor_n0) * np.abs(spec) ** 2, axis=2)  # (4 modes, k)
     nd1 = energy[:2].sum(axis=0) / energy[:2].sum()
     nd02 = energy[2:].sum(axis=0) / energy[2:].sum()
     assert nd1[1] + nd1[3] > 1 - 1e-9
@@ -120,7 +146,14 @@ def test_rotor_n0_garbled_torsion_rows(rotor_n0: FEModes) -> None:
     np.testing.assert_allclose(f[2:], clamped, rtol=1e-10, atol=0)
 
 
-def test_rotor_n6_matches_gyrblad(rotor_n6: FEModes) -> None:
+@pytest.mark.regression
+def test_rotor_n0_garbled_torsion_rows_values(rotor_n0: Modes) -> None:
+    """Regression: the FE's own values of rows 31-34 (the table's are garbled)."""
+    np.testing.assert_allclose(rotor_n0.frequencies_hz[30:34],
+                               [43.170443, 43.170443, 43.173823, 43.173823], rtol=0, atol=2e-6)
+
+
+def test_rotor_n6_matches_gyrblad(rotor_n6: Modes) -> None:
     expected = _gyrblad("table10_rotor4_n6")
     err = np.abs(rotor_n6.frequencies_hz - expected)
     assert err.max() <= PRINT_ATOL, f"max error {err.max():.2e} Hz"
@@ -241,13 +274,13 @@ def test_section_terms_match_exact_kinetic_energy(psi: float, r: float, h: float
 
 
 def test_rigid_rotor_mass_and_hub_frequencies() -> None:
-    """Rigid-blade hub motions carry spec's rigid inertia; at n = 0 and h = 0 the
+    """Rigid-blade hub motions carry the builder's rigid inertia; at n = 0 and h = 0 the
     rigid rotor on the springs has exactly the frequencies c_i."""
     for offset in (0.0, 2.0):
         rotor = RotorSpec(blade=BladeSpec(section=_section(), length=8.0), n_blades=6,
                           hub=HubSpec(frequencies=STIFF_HUB, shaft_offset=offset))
         asm = fe_assemble(rotor, 0.0, n_elements=4)
-        mass, inertia = rotor.rigid_inertia()
+        mass, inertia = rigid_inertia(rotor)
         m_hub = asm.mass.toarray()[:6, :6]
         np.testing.assert_allclose(np.diag(m_hub), (mass, mass, mass, *inertia),
                                    rtol=1e-12, atol=0)
@@ -264,30 +297,39 @@ def test_rigid_rotor_mass_and_hub_frequencies() -> None:
 # ---------------------------------------------------------------- API, misc
 
 
-def test_result_layout_and_shares(rotor_n6: FEModes) -> None:
+def test_result_layout_and_shares(rotor_n6: Modes) -> None:
     m = rotor_n6
     nm, nb, nbd = 38, 4, 6 * 32
     assert m.eigenvalues.shape == (nm,) and m.eigenvalues.dtype == complex
     np.testing.assert_allclose(m.frequencies_hz, m.eigenvalues.imag / (2 * math.pi))
     assert np.all(np.diff(m.frequencies_hz) >= 0)
-    assert m.blade_vectors.shape == (nm, nb, nbd)
-    assert m.blade_weights.shape == (nbd,) and np.all(m.blade_weights > 0)
-    assert m.hub_vectors is not None and m.hub_vectors.shape == (nm, 6)
+    assert m.method == "fe-32" and m.n_blades == nb and len(m.labels) == nm
+    assert m.dof_names[:6] == tuple(f"hub/{d}" for d in ("x", "y", "z", "rx", "ry", "rz"))
+    assert m.dof_names[6] == "blade0/node01/u" and m.dof_names[-1] == "blade3/node32/wp"
+    assert m.shapes.shape == (nm, 6 + nb * nbd) and m.weights.shape == (6 + nb * nbd,)
+    assert _blade_vectors(m).shape == (nm, nb, nbd)
+    assert _blade_weights(m).shape == (nbd,) and np.all(_blade_weights(m) > 0)
+    np.testing.assert_array_equal(m.weights[6:].reshape(nb, nbd), np.tile(_blade_weights(m),
+                                                                           (nb, 1)))
+    hub = _hub_vectors(m)
+    assert hub is not None and hub.shape == (nm, 6)
     assert m.node_x.shape == (33,) and m.node_x[0] == 0.0 and m.node_x[-1] == 8.0
     for key in ("u", "v", "w", "alpha"):
-        assert m.shapes[key].shape == (nm, nb, 33)
-        np.testing.assert_array_equal(m.shapes[key][:, :, 0], 0)
+        assert m.fe_shapes[key].shape == (nm, nb, 33)
+        np.testing.assert_array_equal(m.fe_shapes[key][:, :, 0], 0)
     total = sum(m.shares[k] for k in ("axial", "torsion", "flap", "lag", "hub"))
     np.testing.assert_allclose(total, 1.0, rtol=1e-12)
     assert all(np.all(v >= -1e-12) for v in m.shares.values())
     with pytest.raises(dataclasses.FrozenInstanceError):
         m.speed_hz = 1.0  # type: ignore[misc]
-    with pytest.raises(ValueError):
-        m.frequencies_hz[0] = 0.0
+    for arr in (m.eigenvalues, m.shapes, m.weights, m.node_x, m.fe_shapes["w"]):
+        with pytest.raises(ValueError):
+            arr[0] = 0.0
     blade = fe_modes(BLADE, 0.0, n_modes=3)
-    assert blade.hub_vectors is None and blade.shares["hub"].max() == 0.0
+    assert _hub_vectors(blade) is None and blade.shares["hub"].max() == 0.0
+    assert fe_modes(BLADE, 0.0, n_modes=3, axial_force="exact").method == "fe-32-exact"
     # the flap ND0 mode: all blades move alike
-    bv = m.blade_vectors[4]
+    bv = _blade_vectors(m)[4]
     np.testing.assert_allclose(bv, np.broadcast_to(bv[0], bv.shape), atol=1e-8)
 
 

@@ -17,7 +17,6 @@ import pytest
 import scipy.linalg
 
 import rotorsim
-from rotorsim.analysis import eigsolve
 from rotorsim.analysis import sweep as sweep_mod
 from rotorsim.analysis.equilibrium import EquilibriumError, equilibrium
 from rotorsim.analysis.linearise import linearise
@@ -25,6 +24,7 @@ from rotorsim.analysis.modal import modes
 from rotorsim.analysis.stability import stability
 from rotorsim.build import build_model, to_xml
 from rotorsim.cli import main
+from rotorsim.common import eigsolve
 from rotorsim.errors import SweepError
 
 CASES = Path(__file__).parent / "cases"

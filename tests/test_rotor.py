@@ -74,14 +74,30 @@ def test_soft_hub_fan_coalesces_and_one_goes_unstable(soft_fan):
     assert np.max(np.abs(b.growth_rate_per_s[early])) < 1e-4
 
 
-def test_soft_hub_stability_band_32_bodies():
-    model = build_model(load_case("rotor4-soft"))
+@pytest.fixture(scope="module")
+def soft_model():
+    return build_model(load_case("rotor4-soft"))
+
+
+@pytest.fixture(scope="module")
+def soft_onset(soft_model):
     # Bisection to 4e-3 Hz is enough for the 0.02 Hz asserted: each speed costs a
     # dense solve of the whole 1036-state spectrum (about 2 s).
-    res = stability(model, (4.0, 5.0), step_hz=0.25, tol_hz=4e-3, case="rotor4-soft")
-    # The paper: coalescence "at around 4.5 Hz".
-    assert res.onset_hz == pytest.approx(4.48, rel=0, abs=0.02)
-    end = stability(model, (6.5, 7.0), step_hz=0.25, tol_hz=4e-3, case="rotor4-soft")
+    return stability(soft_model, (4.0, 5.0), step_hz=0.25, tol_hz=4e-3, case="rotor4-soft")
+
+
+def test_soft_hub_onset_matches_the_paper(soft_onset):
+    # The paper (Fig. 19): coalescence "at around 4.5 Hz", read off a figure;
+    # 0.1 Hz is the resolution of that reading, not of the model.
+    assert soft_onset.onset_hz == pytest.approx(4.5, rel=0, abs=0.1)
+
+
+@pytest.mark.regression
+def test_soft_hub_stability_band_32_bodies(soft_model, soft_onset):
+    # Regression: pins rotorsim's own onset and band end (the README's 4.48 and
+    # 6.73 Hz); the paper gives no band end, its onset is checked above.
+    assert soft_onset.onset_hz == pytest.approx(4.48, rel=0, abs=0.02)
+    end = stability(soft_model, (6.5, 7.0), step_hz=0.25, tol_hz=4e-3, case="rotor4-soft")
     assert end.onset_hz is None or end.onset_hz == pytest.approx(6.5, rel=0, abs=1e-9)
     assert end.band_end_hz == pytest.approx(6.73, rel=0, abs=0.02)
 

@@ -12,16 +12,13 @@ import pytest
 from rotorsim import build_model, equilibrium, mbs_modes
 from rotorsim.analysis.shapes import (
     SpanShape,
-    blade_frames,
-    blade_points,
     blade_stations,
-    default_scale,
-    mode_qpos,
     span_operator,
     spanwise_shapes,
 )
 from rotorsim.examples import princeton_blade, princeton_rotor
-from rotorsim.reference.methods import fe_as_modes
+from rotorsim.plotting.pose import blade_frames, blade_points, default_scale, mode_qpos
+from rotorsim.reference.beam_fe import fe_modes
 
 
 @pytest.fixture(scope="module")
@@ -174,11 +171,11 @@ def test_1k_phase_pattern(rotor_case):
 
 def test_fe_modes_give_fe_shapes():
     rotor = princeton_rotor(n_bodies=4, shaft_offset=2.0)
-    fe = fe_as_modes(rotor, 0.0, n_modes=8, n_elements=8)
+    fe = fe_modes(rotor, 0.0, n_modes=8, n_elements=8)
     own = spanwise_shapes(rotor, fe, 3, hub=False)
     for c in ("u", "v", "w", "alpha"):
-        np.testing.assert_array_equal(own.component(c), fe.extra["fe_shapes"][c][3])
-    np.testing.assert_allclose(own.x, fe.extra["node_x"])
+        np.testing.assert_array_equal(own.component(c), fe.fe_shapes[c][3])
+    np.testing.assert_allclose(own.x, fe.node_x)
     assert not own.hub_included
     with_hub = spanwise_shapes(rotor, fe, 3)
     assert with_hub.hub_included
@@ -191,7 +188,7 @@ def test_fe_modes_give_fe_shapes():
 
 def test_mbs_and_fe_first_flap_agree_normalised(blade_case):
     rotor, _, modes = blade_case
-    fe = fe_as_modes(rotor, 0.0, n_modes=4, n_elements=16)
+    fe = fe_modes(rotor, 0.0, n_modes=4, n_elements=16)
     mbs = spanwise_shapes(rotor, modes, _first(modes, "flap")).normalised()
     ref = spanwise_shapes(rotor, fe, _first(fe, "flap")).normalised()
     assert mbs.w[0, -1] == pytest.approx(1.0) and ref.w[0, -1] == pytest.approx(1.0)

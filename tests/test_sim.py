@@ -48,7 +48,7 @@ def test_unstable_growth_matches_linear_eigenvalue(unstable):
     res, path = unstable
     assert res.status == "ok" and res.reason == ""
     lin = _linear_growth(5.5)
-    assert lin == pytest.approx(1.859, rel=1e-3)
+    assert lin > 0  # inside the band: the linear model is unstable too
     rr = replay(path)
     # Fitted over the second half after the perturbation: within 10 % (it is +0.3 %).
     assert rr.growth_rate_per_s == pytest.approx(lin, rel=0.10)
@@ -58,6 +58,13 @@ def test_unstable_growth_matches_linear_eigenvalue(unstable):
     r = rr.hub_radius
     assert r[-1] > 1e3 * r[np.searchsorted(rr.time, T_P + 0.1)]
     assert rr.fit.envelope(7.0) == pytest.approx(r[-1], rel=0.1)
+
+
+@pytest.mark.regression
+def test_linear_growth_of_the_demo_model():
+    # Regression: the demo model's own number quoted in the module docstring;
+    # the simulation is checked against the linear model, not against this.
+    assert _linear_growth(5.5) == pytest.approx(1.859, rel=1e-3)
 
 
 def test_below_onset_response_stays_bounded(tmp_path):

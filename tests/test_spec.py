@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import pytest
 
@@ -74,12 +75,12 @@ def test_unknown_keys_and_cases():
         loads_toml("name = ")
 
 
-def test_hub_stiffness_convention():
-    rotor = princeton_rotor()
-    mass, (ixx, iyy, izz) = rotor.rigid_inertia()
-    assert mass == pytest.approx(4 * 27.96 * 8.0, rel=1e-12, abs=0)
-    # Four blades: I_zz = 4 mu L^3/3 + section terms, I_xx = I_yy = I_zz / 2 + ...
-    assert izz == pytest.approx(4 * (27.96 * 8.0**3 / 3 + 8.0 * 0.0932), rel=1e-9, abs=0)
-    k = rotor.hub_stiffness()
-    assert k[0] == pytest.approx((2 * math.pi * 20.0) ** 2 * mass, rel=1e-12, abs=0)
-    assert k[5] == pytest.approx((2 * math.pi * 50.0) ** 2 * izz, rel=1e-12, abs=0)
+def test_toml_round_trip_of_awkward_values():
+    """Quotes, backslashes and newlines in strings, inf and many-digit floats survive."""
+    inf = math.inf
+    rotor = replace(princeton_rotor(), name="rotor \"A\"",
+                    description='one "quoted"\nline \\ two',
+                    hub=HubSpec(stiffness=(1 / 3, 2e-300, inf, inf, 1.2345678901234567e17, inf)))
+    back = loads_toml(dumps_toml(rotor))
+    assert back == rotor and back.description == rotor.description
+    assert dumps_toml(back) == dumps_toml(rotor)

@@ -1,10 +1,11 @@
 """Analyses on compiled models: equilibrium, linearisation, modes."""
 
-from rotorsim.analysis.classify import ModeLabel, label_modes, nodal_diameter
 from rotorsim.analysis.equilibrium import Equilibrium, EquilibriumError, equilibrium
 from rotorsim.analysis.linearise import LinearSystem, linearise
-from rotorsim.analysis.modal import Modes, modes
+from rotorsim.analysis.modal import modes
 from rotorsim.analysis.solve import mbs_modes
+from rotorsim.common.labels import ModeLabel, label_modes, nodal_diameter
+from rotorsim.common.modes import Modes
 
 __all__ = [
     "Equilibrium",

@@ -1,236 +1,37 @@
-"""Eigen-solution of a :class:`LinearSystem`: frequencies, damping, labelled modes."""
+"""Eigen-solution of a :class:`LinearSystem`: frequencies, damping, labelled modes.
+
+The result class, :class:`~rotorsim.common.modes.Modes`, is the one every
+method returns (MBS, FE, analytic); it lives in :mod:`rotorsim.common.modes`
+and is re-exported here.
+"""
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
-from rotorsim.analysis.classify import KINDS, ModeLabel, label_modes, symmetry_adapt
-from rotorsim.analysis.eigsolve import (
+from rotorsim.analysis.linearise import LinearSystem
+from rotorsim.build.names import parse_dof
+from rotorsim.common.eigsolve import (
     DENSE_LIMIT,
-    GROWTH_THRESHOLD,
-    NOISE_GROWTH,
     REAL_TOL,
     EigenSolution,
     gyroscopic,
     is_oscillatory,
     lowest_modes,
 )
-from rotorsim.analysis.linearise import LinearSystem
-from rotorsim.build.names import parse_dof
+from rotorsim.common.labels import KINDS, ModeLabel, label_modes, symmetry_adapt
+from rotorsim.common.modes import Modes
 
 __all__ = [
-    "EigenvalueViews",
     "Modes",
     "blade_layout_of",
-    "describe_label",
     "eigen",
     "label_eigenpairs",
     "modes",
 ]
-
-class EigenvalueViews:
-    """Frequencies, growth rates and damping of an ``eigenvalues`` array.
-
-    Shared by every modal result (MBS, FE, analytic).
-    """
-
-    eigenvalues: np.ndarray
-
-    @property
-    def frequencies_hz(self) -> np.ndarray:
-        """Damped frequencies Im(lambda)/(2 pi) [Hz], rotating frame."""
-        return self.eigenvalues.imag / (2.0 * math.pi)
-
-    @property
-    def growth_rates_per_s(self) -> np.ndarray:
-        """Re(lambda) [1/s]; positive = unstable."""
-        return self.eigenvalues.real + 0.0
-
-    @property
-    def damping_ratios(self) -> np.ndarray:
-        """-Re(lambda)/|lambda| [-]."""
-        mag = np.abs(self.eigenvalues)
-        # + 0.0 turns the -0.0 of neutral modes into 0.0 for printing.
-        return np.where(mag > 0, -self.eigenvalues.real / np.where(mag > 0, mag, 1), 0.0) + 0.0
-
-    def __len__(self) -> int:
-        return len(self.eigenvalues)
-
-
-@dataclass(frozen=True)
-class Modes(EigenvalueViews):
-    """Eigenmodes at one rotor speed, ascending in frequency.
-
-    Attributes
-    ----------
-    speed_hz : float
-        Rotor speed [Hz].
-    method : str
-        Linearisation path (``transition`` or ``inverse``; ``fe`` for the FE).
-    eigenvalues : numpy.ndarray
-        Complex continuous eigenvalues lambda [1/s], one per mode (Im >= 0).
-    dof_names : tuple of str
-        DOF names, the columns of ``shapes``.
-    shapes : numpy.ndarray
-        Complex (m, n) mode shapes (positions part) by DOF [m or rad], phase
-        set so the largest-energy component is real and positive, scaled so
-        the largest component of the mode's own family is 1.
-    labels : tuple of ModeLabel
-        Family, order, nodal diameter and energy shares of each mode.
-    n_blades : int
-        Blade count of the rotor.
-    fingerprint : str
-        Fingerprint of the model.
-    dt : float
-        Step [s] of the differentiated Euler step (0 when none).
-    aperiodic_eigenvalues : numpy.ndarray
-        Real eigenvalues [1/s] found (rigid-body modes near 0, overdamped
-        modes < 0, divergence > 0), rightmost first, at most as many as the
-        oscillatory modes asked for; listed apart so that they never crowd
-        the oscillatory modes out of the table.
-    aperiodic_shapes : numpy.ndarray
-        Their mode shapes, rows as ``aperiodic_eigenvalues``.
-    aperiodic_labels : tuple of ModeLabel
-        Their labels (shares from the kinetic energy for rigid-body modes).
-    n_aperiodic : int
-        Real eigenvalues found in all (may exceed those kept).
-    solver : str
-        Eigen-solver that gave the answer (``dense``, ``hermitian``, ``arnoldi``).
-    solver_notes : tuple of str
-        What failed on the way to it (retries, the dense fallback).
-    """
-
-    speed_hz: float
-    method: str
-    eigenvalues: np.ndarray
-    dof_names: tuple[str, ...]
-    shapes: np.ndarray
-    labels: tuple[ModeLabel, ...]
-    n_blades: int
-    fingerprint: str
-    dt: float = 0.0
-    aperiodic_eigenvalues: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    aperiodic_shapes: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), complex))
-    aperiodic_labels: tuple[ModeLabel, ...] = ()
-    n_aperiodic: int = 0
-    solver: str = ""
-    solver_notes: tuple[str, ...] = ()
-    extra: dict[str, Any] = field(default_factory=dict, compare=False)
-
-    def shape(self, i: int) -> dict[str, complex]:
-        """Mode ``i`` as {DOF name: complex amplitude}."""
-        return dict(zip(self.dof_names, self.shapes[i].tolist(), strict=True))
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready summary (no shapes).
-
-        ``modes`` are the oscillatory modes by frequency; ``aperiodic`` the
-        real eigenvalues kept apart (rightmost first), ``n_aperiodic`` how
-        many were found, ``unstable`` the warnings of :meth:`warnings`.
-        """
-        out = [dict(self._row(lab), frequency_hz=float(self.frequencies_hz[i]),
-                    growth_rate_per_s=float(self.growth_rates_per_s[i]),
-                    damping_ratio=float(self.damping_ratios[i]))
-               for i, lab in enumerate(self.labels)]
-        aper = [dict(self._row(lab), growth_rate_per_s=float(g), kind=_aperiodic_kind(g))
-                for g, lab in zip(self.aperiodic_eigenvalues, self.aperiodic_labels,
-                                  strict=True)]
-        return {"speed_hz": self.speed_hz, "method": self.method, "modes": out,
-                "aperiodic": aper, "n_aperiodic": self.n_aperiodic, "solver": self.solver,
-                "solver_notes": list(self.solver_notes), "unstable": self.warnings()}
-
-    @staticmethod
-    def _row(lab: ModeLabel) -> dict[str, Any]:
-        return {"family": lab.family, "order": lab.order, "nodal_diameter": lab.nodal_diameter,
-                "whirl": lab.whirl, "shares": {k: round(v, 6) for k, v in lab.shares.items()}}
-
-    def warnings(self) -> list[str]:
-        """One line per unstable mode found (growth rate above the threshold)."""
-        out = []
-        for i, lab in enumerate(self.labels):
-            g = float(self.growth_rates_per_s[i])
-            if g > GROWTH_THRESHOLD:
-                out.append(f"unstable at n = {self.speed_hz:g} Hz: {describe_label(lab)} at "
-                           f"{self.frequencies_hz[i]:.4f} Hz grows at {g:+.4g} 1/s (flutter)")
-        for g, lab in zip(self.aperiodic_eigenvalues, self.aperiodic_labels, strict=True):
-            if g > GROWTH_THRESHOLD:
-                out.append(f"unstable at n = {self.speed_hz:g} Hz: {describe_label(lab)} diverges "
-                           f"at {g:+.4g} 1/s (real eigenvalue: divergence, no oscillation)")
-        return out
-
-    def table(self) -> str:
-        """Readable fixed-width table: oscillatory modes, then the real ones apart.
-
-        Growth rates and damping ratios of neutral modes below the
-        finite-difference noise floor (:data:`NOISE_GROWTH`) print as 0.
-        """
-        rotor = self.n_blades > 1
-        cols = f"{'#':>3}  {'family':<10} {'order':>5} " + (f"{'K':>3} {'whirl':<5} "
-                                                             if rotor else "")
-        head = cols + (f"{'freq [Hz]':>12} {'damp. ratio':>11} {'growth [1/s]':>13}  "
-                       "strain-energy shares")
-        lines = [head, "-" * len(head)]
-        noise = np.abs(self.growth_rates_per_s) < NOISE_GROWTH
-        zeta = np.where(noise, 0.0, self.damping_ratios)
-        growth = np.where(noise, 0.0, self.growth_rates_per_s)
-        for i, lab in enumerate(self.labels):
-            lines.append(f"{i + 1:>3}  {self._cols(lab, rotor)}{self.frequencies_hz[i]:>12.4f} "
-                         f"{zeta[i]:>11.2e} {growth[i]:>13.3e}  {_shares(lab)}")
-        if self.n_aperiodic:
-            kept = len(self.aperiodic_eigenvalues)
-            lines.append("")
-            lines.append(f"real eigenvalues (no oscillation): {self.n_aperiodic} found"
-                         + (f", the {kept} rightmost:" if kept < self.n_aperiodic else ":"))
-            sub = cols + f"{'kind':<11} {'growth [1/s]':>13}  shares"
-            lines += [sub, "-" * len(sub)]
-            for i, (g, lab) in enumerate(zip(self.aperiodic_eigenvalues, self.aperiodic_labels,
-                                             strict=True)):
-                shown = 0.0 if abs(g) < NOISE_GROWTH else g
-                lines.append(f"{i + 1:>3}  {self._cols(lab, rotor)}{_aperiodic_kind(g):<11} "
-                             f"{shown:>13.3e}  {_shares(lab)}")
-        return "\n".join(lines)
-
-    @staticmethod
-    def _cols(lab: ModeLabel, rotor: bool) -> str:
-        nd = "-" if lab.nodal_diameter is None else str(lab.nodal_diameter)
-        wh = {"progressive": "prog", "regressive": "regr"}.get(lab.whirl or "", "")
-        return f"{lab.family:<10} {lab.order:>5} " + (f"{nd:>3} {wh:<5} " if rotor else "")
-
-    def plot(self, ax: Any = None) -> Any:
-        """Bar chart of frequencies coloured by family (see :mod:`rotorsim.plotting`)."""
-        from rotorsim.plotting.modes import plot_modes
-
-        return plot_modes(self, ax=ax)
-
-    def plot_shape(self, rotor: Any, i: int, ax: Any = None) -> Any:
-        """Span-wise u, v, w, alpha of mode ``i`` per blade (:mod:`rotorsim.plotting.shapes`).
-
-        ``rotor`` (the :class:`~rotorsim.spec.RotorSpec`) supplies the geometry.
-        """
-        from rotorsim.plotting.shapes import plot_mode_shape
-
-        return plot_mode_shape(rotor, self, i, ax=ax)
-
-
-def _shares(lab: ModeLabel) -> str:
-    return " ".join(f"{n[:3]}={v:.2f}" for n, v in lab.shares.items() if v >= 0.005)
-
-
-def describe_label(lab: ModeLabel) -> str:
-    k = "" if lab.nodal_diameter is None else f" K{lab.nodal_diameter}"
-    return f"{lab.family} {lab.order}{k}" + (f" {lab.whirl}" if lab.whirl else "")
-
-
-def _aperiodic_kind(growth: float) -> str:
-    """``rigid`` (0 within noise), ``divergent`` (> threshold) or ``overdamped``."""
-    if abs(growth) < NOISE_GROWTH:
-        return "rigid"
-    return "divergent" if growth > GROWTH_THRESHOLD else "overdamped"
 
 
 def blade_layout_of(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[str]]:
@@ -257,7 +58,7 @@ def eigen(lin: LinearSystem, n_want: int, how: str = "exact") -> EigenSolution:
     """Continuous eigenvalues [1/s] and position parts of the eigenvectors.
 
     Holds at least the ``n_want`` lowest oscillatory modes (see
-    :func:`rotorsim.analysis.eigsolve.lowest_modes` for how the solver is
+    :func:`rotorsim.common.eigsolve.lowest_modes` for how the solver is
     chosen and what it falls back to).
 
     ``how="exact"``: eigenvalues of :meth:`LinearSystem.state_matrix` (for
@@ -401,5 +202,5 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact") -> 
         n_aperiodic=n_real,
         solver=sol.solver,
         solver_notes=sol.notes,
-        extra={"weights": lin.spring_stiffness},
+        weights=lin.spring_stiffness,
     )

@@ -22,9 +22,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotorsim.analysis.modal import Modes
-from rotorsim.analysis.search import golden_max
 from rotorsim.analysis.track import FanDiagram, mac_matrix
+from rotorsim.common.modes import Modes
+from rotorsim.common.search import golden_max
 
 __all__ = ["Resonance", "find_resonances"]
 

@@ -1,6 +1,6 @@
 """Span-wise mode shapes: u, v, w, alpha along each blade from joint-coordinate modes.
 
-An MBS mode (:class:`~rotorsim.analysis.modal.Modes` of a model built by
+An MBS mode (:class:`~rotorsim.common.modes.Modes` of a model built by
 :func:`rotorsim.build.build_model`) lives in joint coordinates: hub springs
 ``hub/x`` ... ``hub/rz`` and per blade joint ``axial`` slides and
 ``torsion``/``flap``/``lag`` hinges. Its span-wise displacements follow from
@@ -22,34 +22,31 @@ station the value just outboard of the joint is given (a slide there is
 included). Every map is linear, so :func:`span_operator` returns it as a
 matrix that applies to any joint-coordinate vector.
 
-FE modes (``Modes.method`` starting with ``"fe"``) carry their own span-wise
-shapes (``Modes.extra["fe_shapes"]``, blade-relative); :func:`spanwise_shapes`
-returns those, plus the same hub rigid motion when ``hub=True``.
+FE modes carry their own span-wise shapes (:attr:`Modes.fe_shapes` at
+:attr:`Modes.node_x`, blade-relative); :func:`spanwise_shapes` returns those,
+plus the same hub rigid motion when ``hub=True``.
+
+Posing the MuJoCo model in a mode and the geometry drawn from it (for the 3-D
+snapshots) live in :mod:`rotorsim.plotting.pose`.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Any
 
-import mujoco
 import numpy as np
 
-from rotorsim.analysis.modal import Modes
 from rotorsim.build import blade_layout
-from rotorsim.build.names import DRIVE_JOINT, HUB_BODY, blade_prefix, parse_dof, segment_body
-from rotorsim.build.names import segment_width as _segment_width
+from rotorsim.build.names import DRIVE_JOINT, parse_dof
+from rotorsim.common.modes import Modes
 from rotorsim.spec import RotorSpec
 
 __all__ = [
     "COMPONENTS",
     "SpanShape",
-    "blade_frames",
-    "blade_points",
     "blade_stations",
-    "default_scale",
-    "mode_qpos",
+    "check_index",
     "mode_title",
     "span_operator",
     "spanwise_shapes",
@@ -89,7 +86,7 @@ class SpanShape:
     alpha : numpy.ndarray
         Complex (n_blades, n_stations) torsion angle [rad] (about +x).
     mode : int
-        Index of the mode in its :class:`~rotorsim.analysis.modal.Modes`.
+        Index of the mode in its :class:`~rotorsim.common.modes.Modes`.
     eigenvalue : complex
         Continuous eigenvalue lambda [1/s].
     label : str
@@ -290,7 +287,8 @@ def mode_title(modes: Modes, i: int) -> str:
     return ", ".join(parts)
 
 
-def _check_index(modes: Modes, i: int) -> int:
+def check_index(modes: Modes, i: int) -> int:
+    """Mode index ``i`` of ``modes`` made non-negative; ``ValueError`` when out of range."""
     if isinstance(i, bool) or not isinstance(i, (int, np.integer)):
         raise ValueError(f"mode index must be an integer, got {i!r}")
     if not -len(modes) <= i < len(modes):
@@ -326,14 +324,14 @@ def spanwise_shapes(rotor: RotorSpec, modes: Modes, i: int, *, hub: bool = True)
         For a bad index, a blade count that differs from the rotor's, or
         modes without span-wise information (e.g. analytic ones).
     """
-    i = _check_index(modes, i)
+    i = check_index(modes, i)
     if modes.n_blades != rotor.n_blades:
         raise ValueError(f"modes have {modes.n_blades} blades, the rotor {rotor.n_blades}")
-    if modes.method.startswith("fe"):
-        if "fe_shapes" not in modes.extra or "node_x" not in modes.extra:
-            raise ValueError("FE modes lack extra['fe_shapes'] / extra['node_x']")
-        fe = modes.extra["fe_shapes"]
-        x = np.asarray(modes.extra["node_x"], dtype=float) - rotor.blade.root_offset
+    if modes.fe_shapes is not None or modes.method.startswith("fe"):
+        if modes.fe_shapes is None or modes.node_x is None:
+            raise ValueError(f"modes of method {modes.method!r} lack fe_shapes / node_x")
+        fe = modes.fe_shapes
+        x = np.asarray(modes.node_x, dtype=float) - rotor.blade.root_offset
         comps = [np.array(fe[c][i], dtype=complex) for c in COMPONENTS]
         hub_names = tuple(n for n in modes.dof_names if n.startswith("hub/"))
         if hub and hub_names:
@@ -359,176 +357,3 @@ def spanwise_shapes(rotor: RotorSpec, modes: Modes, i: int, *, hub: bool = True)
         label=mode_title(modes, i), method=modes.method, speed_hz=float(modes.speed_hz),
         hub_included=included,
     )
-
-
-# ------------------------------------------------------------ MuJoCo side
-
-
-def _qpos_of(eq_qpos: Any, model: mujoco.MjModel) -> np.ndarray:
-    if eq_qpos is None:
-        return model.qpos0.copy()
-    q = np.array(getattr(eq_qpos, "qpos", eq_qpos), dtype=float)
-    if q.shape != (model.nq,):
-        raise ValueError(f"qpos has shape {q.shape}, the model needs ({model.nq},)")
-    return q
-
-
-def mode_qpos(model: mujoco.MjModel, eq_qpos: Any, modes: Modes, i: int, *,
-              scale: float = 1.0, phase: float = 0.0) -> np.ndarray:
-    """Joint positions of the model deformed in mode ``i``.
-
-    Parameters
-    ----------
-    model : mujoco.MjModel
-        The model the (MBS) modes belong to.
-    eq_qpos : numpy.ndarray or Equilibrium or None
-        Equilibrium joint positions [m, rad] (an
-        :class:`~rotorsim.analysis.equilibrium.Equilibrium` works too);
-        None for ``model.qpos0``.
-    modes : Modes
-        MBS modes whose ``dof_names`` are joints of ``model``.
-    i : int
-        Mode index.
-    scale : float
-        Amplitude factor [-] applied to the mode shape.
-    phase : float
-        Phase [rad]: qpos = eq + scale Re(shape exp(i phase)).
-
-    Returns
-    -------
-    numpy.ndarray
-        (nq,) joint positions [m, rad].
-    """
-    i = _check_index(modes, i)
-    q = _qpos_of(eq_qpos, model)
-    vec = np.real(modes.shapes[i] * complex(math.cos(phase), math.sin(phase)))
-    for name, val in zip(modes.dof_names, vec, strict=True):
-        jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
-        if jid < 0:
-            raise ValueError(f"model has no joint {name!r}: the modes belong to another model")
-        q[model.jnt_qposadr[jid]] += scale * val
-    return q
-
-
-def _body_id(model: mujoco.MjModel, name: str) -> int:
-    return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)
-
-
-def _blade_bodies(model: mujoco.MjModel, rotor: RotorSpec, k: int) -> list[int]:
-    width = _segment_width(rotor.blade.n_bodies)
-    pre = blade_prefix(k)
-    ids = [_body_id(model, pre + segment_body(j, width)) for j in range(rotor.blade.n_bodies)]
-    if min(ids) < 0:
-        raise ValueError(f"model lacks the segment bodies of blade {k}: does it match the rotor?")
-    return ids
-
-
-def blade_frames(model: mujoco.MjModel, data: mujoco.MjData, rotor: RotorSpec
-                 ) -> tuple[np.ndarray, np.ndarray]:
-    """World position [m] and rotation of every blade's root frame in ``data``.
-
-    The root frame moves with the hub (not with the blade's own joints).
-
-    Returns
-    -------
-    (numpy.ndarray, numpy.ndarray)
-        Positions (n_blades, 3) and rotation matrices (n_blades, 3, 3) whose
-        columns are the blade frame's x, y, z axes in world coordinates.
-    """
-    pos = np.zeros((rotor.n_blades, 3))
-    rot = np.zeros((rotor.n_blades, 3, 3))
-    for k in range(rotor.n_blades):
-        seg0 = _blade_bodies(model, rotor, k)[0]
-        parent = int(model.body_parentid[seg0])
-        pmat = data.xmat[parent].reshape(3, 3)
-        root = _body_id(model, blade_prefix(k) + "root")
-        if root >= 0:
-            pos[k], rot[k] = data.xpos[root], data.xmat[root].reshape(3, 3)
-        else:
-            # uniform scheme: seg00 sits at the root; its frame before its own joints
-            q = np.zeros(9)
-            mujoco.mju_quat2Mat(q, model.body_quat[seg0])
-            pos[k] = data.xpos[parent] + pmat @ model.body_pos[seg0]
-            rot[k] = pmat @ q.reshape(3, 3)
-    return pos, rot
-
-
-def blade_points(model: mujoco.MjModel, rotor: RotorSpec, qpos: np.ndarray
-                 ) -> dict[str, np.ndarray]:
-    """World positions along every blade and the hub for joint positions ``qpos``.
-
-    Runs ``mujoco.mj_kinematics``.
-
-    Parameters
-    ----------
-    model : mujoco.MjModel
-        A model built from ``rotor``.
-    rotor : RotorSpec
-        The rotor.
-    qpos : numpy.ndarray
-        (nq,) joint positions [m, rad].
-
-    Returns
-    -------
-    dict
-        ``"points"``: (n_blades, n_bodies + 2, 3) [m] root, segment body
-        origins (the joint stations), tip; ``"chord"``: (n_blades,
-        n_bodies + 1, 3) unit chord (body y) directions at the root and each
-        body; ``"hub"``: (2, 3) [m] hub node and rotor-plane centre.
-    """
-    data = mujoco.MjData(model)
-    data.qpos[:] = qpos
-    mujoco.mj_kinematics(model, data)
-    roots, frames = blade_frames(model, data, rotor)
-    nb = rotor.blade.n_bodies
-    pts = np.zeros((rotor.n_blades, nb + 2, 3))
-    chord = np.zeros((rotor.n_blades, nb + 1, 3))
-    last_len = blade_layout(rotor.blade)[1][-1][1]
-    for k in range(rotor.n_blades):
-        ids = _blade_bodies(model, rotor, k)
-        pts[k, 0], chord[k, 0] = roots[k], frames[k][:, 1]
-        pts[k, 1:nb + 1] = data.xpos[ids]
-        chord[k, 1:] = data.xmat[ids].reshape(-1, 3, 3)[:, :, 1]
-        tip_mat = data.xmat[ids[-1]].reshape(3, 3)
-        pts[k, -1] = data.xpos[ids[-1]] + tip_mat[:, 0] * last_len
-    hub = _body_id(model, HUB_BODY)
-    if hub >= 0 and rotor.hub is not None:
-        hmat = data.xmat[hub].reshape(3, 3)
-        node = data.xpos[hub].copy()
-        centre = node + hmat[:, 2] * rotor.hub.shaft_offset
-    else:
-        node = centre = np.zeros(3)
-    return {"points": pts, "chord": chord, "hub": np.array([node, centre])}
-
-
-def default_scale(rotor: RotorSpec, modes: Modes, i: int, *, fraction: float = 0.1,
-                  max_twist: float = 0.5) -> float:
-    """Amplitude factor [-] for drawing mode ``i`` at a visible, readable size.
-
-    The largest translation amplitude of any station (the tip, mostly)
-    becomes ``fraction`` of the blade length, unless that twists a section
-    by more than ``max_twist`` [rad] (torsion modes).
-
-    Parameters
-    ----------
-    rotor : RotorSpec
-        The rotor.
-    modes : Modes
-        MBS or FE modes.
-    i : int
-        Mode index.
-    fraction : float
-        Largest displacement as a fraction of the blade length [-].
-    max_twist : float
-        Largest torsion angle allowed [rad].
-    """
-    shape = spanwise_shapes(rotor, modes, i)
-    disp = np.sqrt(np.abs(shape.u) ** 2 + np.abs(shape.v) ** 2 + np.abs(shape.w) ** 2)
-    d_max = float(np.max(disp)) if disp.size else 0.0
-    a_max = float(np.max(np.abs(shape.alpha))) if shape.alpha.size else 0.0
-    candidates = []
-    if d_max > 0:
-        candidates.append(fraction * rotor.blade.length / d_max)
-    if a_max > 0:
-        candidates.append(max_twist / a_max)
-    return min(candidates) if candidates else 1.0

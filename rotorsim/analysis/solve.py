@@ -6,7 +6,8 @@ import mujoco
 
 from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import FD_EPS, LINEARISE_DT, linearise
-from rotorsim.analysis.modal import Modes, modes
+from rotorsim.analysis.modal import modes
+from rotorsim.common.modes import Modes
 
 __all__ = ["mbs_modes"]
 

@@ -1,7 +1,7 @@
 """Stability over rotor speed: every unstable band, its edges, peak and mode.
 
 At each speed the least stable eigenvalue is taken from the *whole*
-spectrum of the linearised system (:func:`rotorsim.analysis.eigsolve.rightmost`),
+spectrum of the linearised system (:func:`rotorsim.common.eigsolve.rightmost`),
 never from a subset ordered by frequency: with blade damping the lowest
 "modes" by frequency are overdamped real ones, and a frequency-ordered subset
 can miss the unstable mode entirely.
@@ -17,12 +17,13 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from rotorsim.analysis.eigsolve import GROWTH_THRESHOLD, rightmost
 from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import LinearSystem, linearise
-from rotorsim.analysis.modal import Modes, describe_label, modes
-from rotorsim.analysis.search import golden_max
+from rotorsim.analysis.modal import modes
 from rotorsim.blas import one_blas_thread
+from rotorsim.common.eigsolve import GROWTH_THRESHOLD, rightmost
+from rotorsim.common.modes import Modes, describe_label
+from rotorsim.common.search import golden_max
 from rotorsim.errors import AnalysisError
 
 __all__ = ["GROWTH_THRESHOLD", "Band", "Stability", "least_stable", "max_growth", "stability"]

@@ -15,16 +15,18 @@ import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import mujoco
 import numpy as np
 
 from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import linearise
-from rotorsim.analysis.modal import Modes, modes
+from rotorsim.analysis.modal import modes
 from rotorsim.blas import one_blas_thread
+from rotorsim.common.modes import Modes, Timing
 from rotorsim.errors import AnalysisError, SweepError
+from rotorsim.progress import progress_bar
 
 __all__ = [
     "FailedSpeed",
@@ -44,21 +46,6 @@ def default_workers() -> int:
         return max(1, len(os.sched_getaffinity(0)))
     except AttributeError:  # pragma: no cover
         return max(1, os.cpu_count() or 1)
-
-
-def progress_bar(total: int, label: str = "") -> Callable[[int], None]:
-    """A minimal stderr progress bar; returns ``update(done)``."""
-    width = 30
-
-    def update(done: int) -> None:
-        frac = done / total if total else 1.0
-        bar = "#" * int(width * frac)
-        sys.stderr.write(f"\r{label} [{bar:<{width}}] {done}/{total}")
-        if done >= total:
-            sys.stderr.write("\n")
-        sys.stderr.flush()
-
-    return update
 
 
 @dataclass(frozen=True)
@@ -122,8 +109,8 @@ def _walk(model: mujoco.MjModel, speeds: Sequence[float], n_modes: int
         except Exception as exc:
             raise SweepError(f"at {n:g} Hz: {type(exc).__name__}: {_one_line(exc)}") from exc
         # Phase timings [s] for the benchmarks (not part of the results' identity).
-        m.extra["timing"] = {"equilibrium": t1 - t0, "linearise": t2 - t1, "eigen": t3 - t2}
-        out.append(m)
+        out.append(replace(m, timing=Timing(equilibrium=t1 - t0, linearise=t2 - t1,
+                                            eigen=t3 - t2)))
         guess, jac = eq.qpos, lin.accel_jacobian()
     return out
 

@@ -6,6 +6,9 @@ metric W = diag(k):
 
     MAC(a, b) = |a^H W b|^2 / ((a^H W a) (b^H W b))
 
+(k: each result's :attr:`~rotorsim.common.modes.Modes.weights`, the elastic
+stiffness diagonal of whichever method made it). Modes without weights are
+refused with a ``ValueError``, never tracked by an unweighted MAC.
 Modes of one speed are assigned to the next by the Hungarian algorithm on
 1 - MAC. Near-degenerate modes (the 1K pairs at n = 0, equal to 1e-6)
 span a subspace in which any basis is as good: their MAC is replaced by the
@@ -30,10 +33,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import scipy.optimize
 
-from rotorsim.analysis.classify import ModeLabel, has_whirl
-from rotorsim.analysis.modal import Modes
+from rotorsim.common.labels import ModeLabel, has_whirl
+from rotorsim.common.modes import Modes
 
 __all__ = ["Branch", "FanDiagram", "branch_names", "mac_matrix", "track"]
 
@@ -153,8 +155,13 @@ class FanDiagram:
 
 
 def mac_matrix(a: Modes, b: Modes) -> np.ndarray:
-    """MAC between every mode of ``a`` (rows) and of ``b`` (columns)."""
+    """MAC between every mode of ``a`` (rows) and of ``b`` (columns).
+
+    The metric is ``a``'s energy weights (:attr:`Modes.weights`); both must
+    carry weights (see :func:`_weights`).
+    """
     w = _weights(a)
+    _weights(b)
     pa, pb = a.shapes, b.shapes
     cross = (pa.conj() * w) @ pb.T
     na = np.einsum("md,d,md->m", pa.conj(), w, pa).real
@@ -163,8 +170,24 @@ def mac_matrix(a: Modes, b: Modes) -> np.ndarray:
 
 
 def _weights(m: Modes) -> np.ndarray:
-    w = m.extra.get("weights")
-    return np.ones(m.shapes.shape[1]) if w is None else w
+    """The MAC metric of ``m``: its energy weights per DOF.
+
+    Never a silent unweighted MAC: in plain amplitudes a hub translation [m]
+    and a joint angle [rad] do not compare, and the branches would follow
+    whichever DOF happens to have the largest numbers.
+
+    Raises
+    ------
+    ValueError
+        When ``m.weights`` is None. A caller that wants the unweighted MAC
+        says so by building its modes with ``weights=np.ones(n_dof)``.
+    """
+    if m.weights is None:
+        raise ValueError(
+            f"cannot track modes of method {m.method!r} at {m.speed_hz:g} Hz: they carry no "
+            "energy weights (Modes.weights is None); give the Modes weights "
+            "(weights=np.ones(n_dof) for an unweighted MAC)")
+    return m.weights
 
 
 def _clusters(m: Modes) -> list[list[int]]:
@@ -204,7 +227,7 @@ def _assign(a: Modes, b: Modes, mac_min: float, margin: float) -> tuple[np.ndarr
     fa, fb = np.abs(a.eigenvalues), np.abs(b.eigenvalues)
     # Frequency closeness breaks ties between equally correlated modes.
     dist = np.abs(fa[:, None] - fb[None, :]) / (np.maximum(fa[:, None], fb[None, :]) + 1e-9)
-    rows, cols = scipy.optimize.linear_sum_assignment((1.0 - mac) + 0.1 * dist)
+    rows, cols = _hungarian((1.0 - mac) + 0.1 * dist)
     target = np.full(len(fa), -1)
     target[rows] = cols
     ambiguous = np.zeros(len(fa), dtype=bool)
@@ -223,6 +246,13 @@ def _assign(a: Modes, b: Modes, mac_min: float, margin: float) -> tuple[np.ndarr
             rival = max(rivals) if rivals else 0.0
             ambiguous[r] = mac[r, c] < mac_min or rival > mac[r, c] - margin
     return target, ambiguous
+
+
+def _hungarian(cost: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Optimal assignment of rows to columns (scipy, which loads the sparse solvers, on use)."""
+    from scipy.optimize import linear_sum_assignment
+
+    return linear_sum_assignment(cost)
 
 
 def _project(basis: np.ndarray, w: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -257,7 +287,7 @@ def _assign_vectors(vec: np.ndarray, lam: np.ndarray, b: Modes, mac_min: float,
             mac[:, cl] = sub[:, None]
     fa, fb = np.abs(lam), np.abs(b.eigenvalues)
     dist = np.abs(fa[:, None] - fb[None, :]) / (np.maximum(fa[:, None], fb[None, :]) + 1e-9)
-    rows, cols = scipy.optimize.linear_sum_assignment((1.0 - mac) + 0.1 * dist)
+    rows, cols = _hungarian((1.0 - mac) + 0.1 * dist)
     target = np.full(len(vec), -1)
     target[rows] = cols
     ambiguous = np.zeros(len(vec), dtype=bool)
@@ -363,7 +393,7 @@ def track(
         labs = [pts[s][1].labels[idx[b, s]] for s in range(n_s)]
         lam = np.array([pts[s][1].eigenvalues[idx[b, s]] for s in range(n_s)])
         # At rest the degenerate pairs' travelling basis is arbitrary (see
-        # classify.label_modes), whatever the Modes were labelled with.
+        # rotorsim.common.labels.label_modes), whatever the Modes were labelled with.
         whirls = tuple(None if pts[s][0] == 0.0 else lab.whirl for s, lab in enumerate(labs))
         first = labs[0]
         branches.append(Branch(

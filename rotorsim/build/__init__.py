@@ -10,6 +10,7 @@ from rotorsim.build.builder import (
     sim_timestep,
     to_xml,
 )
+from rotorsim.build.physics import hub_stiffness, rigid_inertia
 
 __all__ = [
     "DRIVE_ARMATURE",
@@ -17,7 +18,9 @@ __all__ = [
     "build_model",
     "build_spec",
     "fingerprint",
+    "hub_stiffness",
     "omega_max_estimate",
+    "rigid_inertia",
     "sim_timestep",
     "to_xml",
 ]

@@ -24,6 +24,7 @@ import mujoco
 import numpy as np
 
 from rotorsim.build import names
+from rotorsim.build.physics import hub_stiffness
 from rotorsim.spec import HUB_DOFS, BladeSpec, RotorSpec
 
 __all__ = [
@@ -228,7 +229,7 @@ def build_spec(rotor: RotorSpec, *, drive_armature: float = DRIVE_ARMATURE) -> m
         hub.mass, hub.ipos = max(rotor.hub.mass, _MASS_FLOOR), [0.0, 0.0, 0.0]
         hub.inertia = [max(v, _MASS_FLOOR) for v in rotor.hub.inertia]
         hub.explicitinertial = True
-        for dof, k, c in zip(HUB_DOFS, rotor.hub_stiffness(), rotor.hub.damping, strict=True):
+        for dof, k, c in zip(HUB_DOFS, hub_stiffness(rotor), rotor.hub.damping, strict=True):
             if math.isinf(k):
                 continue
             jtype, axis = _HUB_AXES[dof]

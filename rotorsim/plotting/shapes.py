@@ -8,15 +8,9 @@ from typing import Any
 
 import numpy as np
 
-from rotorsim.analysis.shapes import (
-    COMPONENTS,
-    SpanShape,
-    blade_points,
-    default_scale,
-    mode_qpos,
-    spanwise_shapes,
-)
+from rotorsim.analysis.shapes import COMPONENTS, SpanShape, spanwise_shapes
 from rotorsim.plotting.modes import axes
+from rotorsim.plotting.pose import blade_points, default_scale, mode_qpos
 
 __all__ = ["plot_mode_3d", "plot_mode_shape", "plot_shapes", "shape_title"]
 
@@ -316,7 +310,7 @@ def plot_mode_3d(rotor: Any, model: Any, eq_qpos: Any, modes: Any, i: int,
     phase : float
         Phase of the snapshot [rad].
     scale : float, optional
-        Amplitude factor [-]; default :func:`~rotorsim.analysis.shapes.default_scale`
+        Amplitude factor [-]; default :func:`~rotorsim.plotting.pose.default_scale`
         (largest displacement 10 % of the blade length).
     ax : matplotlib 3-D axes, optional
         Axes with ``projection="3d"``; a new figure if None.

@@ -13,8 +13,8 @@ from dataclasses import replace
 import numpy as np
 import scipy.linalg
 
-from rotorsim.analysis.classify import ModeLabel, label_modes
-from rotorsim.analysis.modal import Modes
+from rotorsim.common.labels import KINDS, ModeLabel, label_modes
+from rotorsim.common.modes import Modes
 from rotorsim.reference.articulated import (
     ArticulatedBladeParams,
     analytic_modes,
@@ -48,8 +48,7 @@ def _solve(mass: np.ndarray, damping: np.ndarray, stiffness: np.ndarray, springs
     total = energy.sum(axis=1)
     total[total == 0] = 1.0
     kinds_arr = np.array(kinds)
-    shares = {k: energy[:, kinds_arr == k].sum(axis=1) / total
-              for k in ("axial", "torsion", "flap", "lag", "hub")}
+    shares = {k: energy[:, kinds_arr == k].sum(axis=1) / total for k in KINDS}
     return lam, vec, shares
 
 
@@ -65,6 +64,13 @@ def analytic_as_modes(rotor: RotorSpec, speed_hz: float, *, n_modes: int = 20) -
         Rotor speed [Hz].
     n_modes : int
         Lowest modes returned.
+
+    Returns
+    -------
+    Modes
+        Labelled modes with shapes over the model's DOFs and the joint springs
+        as ``weights``; for Coleman's rotor eigenvalues only (no shapes, no
+        weights, placeholder labels).
 
     Raises
     ------
@@ -101,6 +107,8 @@ def analytic_as_modes(rotor: RotorSpec, speed_hz: float, *, n_modes: int = 20) -
             vec = np.repeat(vec, rotor.n_blades, axis=0)
             labels = [lab for lab in labels for _ in range(rotor.n_blades)]
         dof_names = tuple(names[i] for i in keep)
+        weights = springs[keep]
+        method = f"analytic-{model}"
     else:
         try:
             am = analytic_modes(rotor, speed_hz)
@@ -109,12 +117,13 @@ def analytic_as_modes(rotor: RotorSpec, speed_hz: float, *, n_modes: int = 20) -
         lam = am.eigenvalues
         vec = np.zeros((len(lam), 0), dtype=complex)
         labels = [ModeLabel(family="lag", order=0, nodal_diameter=None,
-                            shares={k: 0.0 for k in ("axial", "torsion", "flap", "lag", "hub")})
+                            shares=dict.fromkeys(KINDS, 0.0))
                   for _ in lam]
         dof_names = ()
-        model = am.model
+        weights = None  # nothing to track by: no shapes
+        method = am.method
     n = min(n_modes, len(lam))
-    return Modes(speed_hz=float(speed_hz), method=f"analytic-{model}", eigenvalues=lam[:n],
+    return Modes(speed_hz=float(speed_hz), method=method, eigenvalues=lam[:n],
                  dof_names=dof_names, shapes=vec[:n], labels=tuple(labels[:n]),
-                 n_blades=rotor.n_blades, fingerprint="")
+                 n_blades=rotor.n_blades, weights=weights)
 

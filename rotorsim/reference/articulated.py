@@ -53,8 +53,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from rotorsim.common.modes import Modes
 from rotorsim.reference.double_pendulum import (
-    AnalyticModes,
     DoublePendulumParams,
     double_pendulum_frequencies,
     modes_from_matrices,
@@ -262,7 +262,7 @@ def articulated_matrices(params: ArticulatedBladeParams,
                                stiffness=stiff, stretch=u_s)
 
 
-def articulated_modes(params: ArticulatedBladeParams, speed_hz: float) -> AnalyticModes:
+def articulated_modes(params: ArticulatedBladeParams, speed_hz: float) -> Modes:
     """Rotating-frame modes of the articulated blade (absent DOFs struck out)."""
     mats = articulated_matrices(params, speed_hz)
     keep = [i for i, n in enumerate(DOF_KINDS) if n in params.dofs]
@@ -272,7 +272,7 @@ def articulated_modes(params: ArticulatedBladeParams, speed_hz: float) -> Analyt
                                dof_names=tuple(DOF_KINDS[i] for i in keep))
 
 
-def _repeat(modes: AnalyticModes, n_blades: int) -> AnalyticModes:
+def _repeat(modes: Modes, n_blades: int) -> Modes:
     if n_blades == 1:
         return modes
     lam = np.repeat(modes.eigenvalues, n_blades)
@@ -280,7 +280,7 @@ def _repeat(modes: AnalyticModes, n_blades: int) -> AnalyticModes:
     return replace(modes, eigenvalues=lam, dof_names=names)
 
 
-def analytic_modes(rotor: RotorSpec, speed_hz: float) -> AnalyticModes:
+def analytic_modes(rotor: RotorSpec, speed_hz: float) -> Modes:
     """Analytic rotating-frame modes of a rotor, where a closed-form model exists.
 
     Supported: ``uniform`` blades of one body (articulated blade) or two
@@ -297,7 +297,8 @@ def analytic_modes(rotor: RotorSpec, speed_hz: float) -> AnalyticModes:
 
     Returns
     -------
-    AnalyticModes
+    Modes
+        Eigenvalues only (:func:`~rotorsim.reference.double_pendulum.modes_from_matrices`):
         ``frequencies_hz`` ascending [Hz], as many modes as the MuJoCo model has DOFs.
 
     Raises

@@ -49,12 +49,17 @@ slopes (v' + phi_z, w' - phi_y) plus rigid-lever terms; the midpoint rule is
 applied to the total slopes, which is what reproduces Table 10 to the printed
 digit (applying it to the blade slopes only leaves errors up to 8e-5 Hz on
 the hub-coupled ND0/ND1 modes at 6 Hz). The hub node adds its own rigid-body terms
-(mass, inertia), the springs (``rotor.hub_stiffness()``; ``inf`` = DOF struck
-out) and dampers. Blade damping is beta * K_elastic (``damping_time``). The
+(mass, inertia), the springs (``rotorsim.build.physics.hub_stiffness``; ``inf`` =
+DOF struck out) and dampers. Blade damping is beta * K_elastic (``damping_time``). The
 static axial stretch under the centrifugal load is not included (as GYRBLAD).
 
 The first-order form ``[[0, I], [-K, -D]] z = lambda diag(I, M) z`` is solved
 densely for small models and by shift-invert Arnoldi otherwise.
+
+:func:`fe_modes` returns the modes as :class:`rotorsim.common.modes.Modes`,
+the result every method shares, labelled by the same classifier
+(:mod:`rotorsim.common.labels`) as the MuJoCo chain's, so that tables,
+tracking and span-wise shapes work on them unchanged.
 """
 
 from __future__ import annotations
@@ -68,6 +73,9 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from numpy.typing import NDArray
 
+from rotorsim.build.physics import hub_stiffness
+from rotorsim.common.labels import label_modes, symmetry_adapt
+from rotorsim.common.modes import Modes
 from rotorsim.reference.fe_assembly import (
     AXIAL_FORCE_RULES,
     KINDS,
@@ -76,13 +84,12 @@ from rotorsim.reference.fe_assembly import (
     Assembly,
     assemble,
 )
-from rotorsim.spec import RotorSpec
+from rotorsim.spec import HUB_DOFS, RotorSpec
 
 __all__ = [
     "NODE_DOFS",
     "NODE_DOF_KINDS",
     "Extrapolation",
-    "FEModes",
     "converged_blade_frequencies",
     "dominant_kinds",
     "fe_assemble",
@@ -91,61 +98,6 @@ __all__ = [
 ]
 
 _DENSE_MAX_DOFS = 60  # dense eig up to here (Arnoldi is faster above)
-
-
-@dataclass(frozen=True, eq=False)
-class FEModes:
-    """Eigenmodes of the rotating FE model, in the rotating frame.
-
-    Attributes
-    ----------
-    speed_hz : float
-        Rotor speed n [Hz].
-    n_elements : int
-        Elements per blade.
-    axial_force : str
-        Rule used for the centrifugal axial force (``"midpoint"``/``"exact"``).
-    eigenvalues : ndarray of complex, (n_modes,)
-        lambda [1/s], one per oscillatory mode (Im > 0), by frequency.
-    frequencies_hz : ndarray, (n_modes,)
-        Im(lambda) / 2 pi [Hz].
-    growth_rates_per_s : ndarray, (n_modes,)
-        Re(lambda) [1/s] (positive = unstable).
-    damping_ratios : ndarray, (n_modes,)
-        -Re(lambda) / |lambda| [-].
-    shares : dict of str to ndarray (n_modes,)
-        Elastic strain-energy share of each kind (``axial``, ``torsion``,
-        ``flap``, ``lag``, ``hub``); they sum to 1 per mode.
-    blade_vectors : ndarray of complex, (n_modes, n_blades, n_blade_dofs)
-        Each blade's own DOFs of the mode (layout: per node 1..n_elements the
-        six DOFs u [m], v [m], w [m], alpha [rad], v' [-], w' [-]), the modes
-        normalised to unit modal mass (q^H M q = 1).
-    blade_weights : ndarray, (n_blade_dofs,)
-        Diagonal of a blade's elastic stiffness [N/m, N m, ...]: sum(w |phi|^2)
-        is an energy-like norm of a blade vector.
-    hub_vectors : ndarray of complex, (n_modes, 6) or None
-        Hub DOFs x, y, z [m], rx, ry, rz [rad] of the modes (0 for rigid
-        DOFs); None without a hub.
-    node_x : ndarray, (n_elements + 1,)
-        Radial node positions [m] measured from the spin axis, root first.
-    shapes : dict of str to ndarray of complex (n_modes, n_blades, n_nodes)
-        Span-wise shapes ``u``, ``v``, ``w`` [m], ``alpha`` [rad] of each
-        blade relative to its (hub-fixed) root frame; the root value is 0.
-    """
-
-    speed_hz: float
-    n_elements: int
-    axial_force: str
-    eigenvalues: NDArray[np.complex128]
-    frequencies_hz: NDArray[np.float64]
-    growth_rates_per_s: NDArray[np.float64]
-    damping_ratios: NDArray[np.float64]
-    shares: dict[str, NDArray[np.float64]]
-    blade_vectors: NDArray[np.complex128]
-    blade_weights: NDArray[np.float64]
-    hub_vectors: NDArray[np.complex128] | None
-    node_x: NDArray[np.float64]
-    shapes: dict[str, NDArray[np.complex128]]
 
 
 def _check_args(rotor: RotorSpec, speed_hz: float, n_elements: int, axial_force: str,
@@ -270,7 +222,7 @@ def _solve(asm: Assembly, n_modes: int) -> tuple[NDArray[np.complex128], NDArray
 
 
 def fe_modes(rotor: RotorSpec, speed_hz: float, *, n_elements: int = 32,
-             axial_force: str = "midpoint", n_modes: int = 20) -> FEModes:
+             axial_force: str = "midpoint", n_modes: int = 20) -> Modes:
     """Lowest oscillatory eigenmodes of a rotating blade or rotor (GYRBLAD model).
 
     Parameters
@@ -291,8 +243,17 @@ def fe_modes(rotor: RotorSpec, speed_hz: float, *, n_elements: int = 32,
 
     Returns
     -------
-    FEModes
-        Eigenvalues [1/s], frequencies [Hz], energy shares and mode shapes.
+    Modes
+        Eigenvalues [1/s] by frequency and labels (strain-energy shares per
+        kind, nodal diameter, whirl); ``shapes`` over the DOFs ``hub/<x..rz>``
+        (with a hub) then ``blade<k>/node<i>/<u, v, w, alpha, v', w'>``
+        (nodes 1 .. n_elements), normalised to unit modal mass (q^H M q = 1)
+        with the largest component real positive, degenerate clusters of a
+        rotor re-based onto pure nodal diameters; ``weights``: the elastic
+        stiffness diagonal (hub springs, 0 for rigid DOFs, then the blades),
+        the MAC metric; ``node_x`` and ``fe_shapes``: the span-wise u, v, w,
+        alpha of every blade relative to its root frame. Method
+        ``fe-<n_elements>`` (``fe-<n_elements>-exact`` for the exact rule).
 
     Raises
     ------
@@ -308,33 +269,61 @@ def fe_modes(rotor: RotorSpec, speed_hz: float, *, n_elements: int = 32,
               for kind in KINDS}
     total = sum(shares.values())
     total = np.where(total > 0, total, 1.0)
-    shares = {kind: _frozen(v / total) for kind, v in shares.items()}
+    shares = {kind: v / total for kind, v in shares.items()}
     full = np.zeros((asm.n_full, nm), dtype=complex)
     full[asm.free] = q
     nbd, nbl = asm.n_blade_dofs, rotor.n_blades
-    blades = full[6:].T.reshape(nm, nbl, nbd)
-    nodes = blades.reshape(nm, nbl, nbd // 6, 6)
-    shapes = {}
+    nodes = full[6:].T.reshape(nm, nbl, nbd // 6, 6)
+    fe_shapes = {}
     for name, col in (("u", 0), ("v", 1), ("w", 2), ("alpha", 3)):
         vals = np.zeros((nm, nbl, nbd // 6 + 1), dtype=complex)
         vals[:, :, 1:] = nodes[..., col]
-        shapes[name] = _frozen(vals)
-    freq = lam.imag / (2.0 * math.pi)
-    return FEModes(
-        speed_hz=speed,
-        n_elements=int(n_elements),
-        axial_force=axial_force,
-        eigenvalues=_frozen(lam),
-        frequencies_hz=_frozen(freq),
-        growth_rates_per_s=_frozen(lam.real.copy()),
-        damping_ratios=_frozen(-lam.real / np.abs(lam)),
-        shares=shares,
-        blade_vectors=_frozen(blades),
-        blade_weights=_frozen(asm.blade_weights),
-        hub_vectors=_frozen(full[:6].T.copy()) if rotor.hub is not None else None,
-        node_x=_frozen(asm.node_x),
-        shapes=shapes,
-    )
+        fe_shapes[name] = vals
+    method = f"fe-{int(n_elements)}" + ("-exact" if axial_force == "exact" else "")
+    return _labelled(rotor, speed, asm, lam, full, shares, method=method,
+                     node_x=asm.node_x, fe_shapes=fe_shapes)
+
+
+def _labelled(rotor: RotorSpec, speed: float, asm: Assembly, lam: NDArray[np.complex128],
+              full: NDArray[np.complex128], shares: dict[str, NDArray[np.float64]], *,
+              method: str, node_x: NDArray[np.float64],
+              fe_shapes: dict[str, NDArray[np.complex128]]) -> Modes:
+    """The FE eigenpairs as labelled :class:`Modes` (names, weights, labels).
+
+    ``full`` holds the modes as columns over the full DOF vector (6 hub DOFs,
+    then the blades), ``shares`` the strain-energy shares per kind.
+    """
+    nbd, nbl = asm.n_blade_dofs, rotor.n_blades
+    hub = rotor.hub is not None
+    names = [f"hub/{d}" for d in HUB_DOFS] if hub else []
+    for k in range(nbl):
+        names += [f"blade{k}/node{i + 1:02d}/{d}" for i in range(nbd // len(NODE_DOFS))
+                  for d in NODE_DOFS]
+    blades = full[6:].T
+    shapes = np.hstack([full[:6].T, blades]) if hub else blades
+    hub_kinetic = None
+    if hub:
+        q = full[asm.free]
+        total = np.real(np.sum(q.conj() * (asm.mass @ q), axis=0))
+        qh = np.zeros_like(q)
+        hub_free = asm.free < 6
+        qh[hub_free] = q[hub_free]
+        hub_kinetic = np.real(np.sum(qh.conj() * (asm.mass @ qh), axis=0)) / total
+    # MAC metric for tracking: elastic stiffness diagonal (hub springs, blades).
+    weights = np.tile(np.asarray(asm.blade_weights, dtype=float), nbl)
+    if hub:
+        k_hub = np.array([0.0 if math.isinf(k) else k for k in hub_stiffness(rotor)])
+        weights = np.concatenate([k_hub, weights])
+    blade_vectors = None
+    if nbl > 1:
+        index = (6 if hub else 0) + np.arange(nbl * nbd).reshape(nbl, nbd)
+        shapes = symmetry_adapt(lam, shapes, index, weights)
+        blade_vectors = shapes[:, index]
+    labels = label_modes(lam.imag / (2.0 * math.pi), shares, blade_vectors,
+                         asm.blade_weights if nbl > 1 else None, hub_kinetic, speed_hz=speed)
+    return Modes(speed_hz=speed, method=method, eigenvalues=lam, dof_names=tuple(names),
+                 shapes=shapes, labels=tuple(labels), n_blades=nbl, weights=weights,
+                 node_x=node_x, fe_shapes=fe_shapes)
 
 
 def _frozen(a: NDArray) -> NDArray:
@@ -343,12 +332,12 @@ def _frozen(a: NDArray) -> NDArray:
     return a
 
 
-def dominant_kinds(modes: FEModes) -> list[str]:
+def dominant_kinds(modes: Modes) -> list[str]:
     """Kind of the largest elastic-energy share of each mode.
 
     Parameters
     ----------
-    modes : FEModes
+    modes : Modes
         Result of :func:`fe_modes`.
 
     Returns
@@ -360,7 +349,7 @@ def dominant_kinds(modes: FEModes) -> list[str]:
     return [KINDS[i] for i in np.argmax(stack, axis=0)]
 
 
-def _matched(modes: FEModes) -> dict[tuple[str, int], float]:
+def _matched(modes: Modes) -> dict[tuple[str, int], float]:
     """Frequencies keyed by (dominant kind, order within that kind)."""
     out: dict[tuple[str, int], float] = {}
     count: dict[str, int] = {}

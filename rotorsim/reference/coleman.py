@@ -74,7 +74,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 import scipy.optimize
 
-from rotorsim.reference.double_pendulum import AnalyticModes, modes_from_matrices
+from rotorsim.build.physics import hub_stiffness
+from rotorsim.common.modes import Modes
+from rotorsim.reference.double_pendulum import modes_from_matrices
 from rotorsim.spec import BeamSection, BladeSpec, HubSpec, RotorSpec
 
 __all__ = [
@@ -183,7 +185,7 @@ class ColemanParams:
             raise ValueError("Coleman's model needs uniform one-body lag-only blades")
         if rotor.n_blades < 3:
             raise ValueError("Coleman's model needs n_blades >= 3")
-        k = rotor.hub_stiffness()
+        k = hub_stiffness(rotor)
         if not all(math.isinf(v) for v in k[2:]) or any(math.isinf(v) for v in k[:2]):
             raise ValueError("Coleman's model needs hub springs on x and y only (others inf)")
         k_lag = b.joint_stiffness("lag")
@@ -260,7 +262,7 @@ def coleman_matrices(params: ColemanParams, speed_hz: float) -> ColemanMatrices:
                            damping=damp, stiffness=stiff)
 
 
-def coleman_modes(params: ColemanParams, speed_hz: float) -> AnalyticModes:
+def coleman_modes(params: ColemanParams, speed_hz: float) -> Modes:
     """All N + 2 rotating-frame modes: cyclic (4) and collective/reactionless (N - 2)."""
     mats = coleman_matrices(params, speed_hz)
     cyc = modes_from_matrices(mats.mass, mats.gyroscopic + mats.damping, mats.stiffness,
@@ -277,7 +279,7 @@ def coleman_modes(params: ColemanParams, speed_hz: float) -> AnalyticModes:
 
 
 def whirl_eigenvalues(params: ColemanParams, speed_hz: float, *,
-                      frame: str = "fixed") -> AnalyticModes:
+                      frame: str = "fixed") -> Modes:
     """Eigenvalues of the isotropic complex whirl system, the classic Coleman form.
 
     With Z = (x + i y) e^{i Omega t} (fixed-frame hub) and W = (zeta_c + i
@@ -303,8 +305,9 @@ def whirl_eigenvalues(params: ColemanParams, speed_hz: float, *,
 
     Returns
     -------
-    AnalyticModes
-        All four roots sorted by signed frequency [Hz] (not only Im > 0).
+    Modes
+        All four roots sorted by signed frequency [Hz] (not only Im > 0), in
+        ``frame``; eigenvalues only.
     """
     if params.k_hub[0] != params.k_hub[1] or params.c_hub[0] != params.c_hub[1]:
         raise ValueError("the whirl form holds for an isotropic hub only")
@@ -321,8 +324,8 @@ def whirl_eigenvalues(params: ColemanParams, speed_hz: float, *,
          - (params.n_blades * params.first_moment**2 / 2.0) * sig**4)
     roots = p.roots() - (1j * om if frame == "rotating" else 0.0)
     roots = roots[np.lexsort((roots.real, roots.imag))]
-    return AnalyticModes(speed_hz=float(speed_hz), model="coleman-whirl", eigenvalues=roots,
-                         dof_names=("hub/z", "lag/w"), frame=frame)
+    return Modes(speed_hz=float(speed_hz), method="analytic-coleman-whirl", eigenvalues=roots,
+                 dof_names=("hub/z", "lag/w"), frame=frame)
 
 
 def max_growth_rate(params: ColemanParams, speed_hz: float) -> float:

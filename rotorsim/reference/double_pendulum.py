@@ -62,36 +62,31 @@ first DOF of each kind at rest (the generalised mass of the rigid pendulum
 moved in that DOF alone): with ``prestretch=False`` this reproduces all eight
 published ANALYTICAL frequencies to the printed digit. The mass m cancels
 (every matrix scales with it), so it cannot be recovered; see
-:func:`fit_table6`.
+:func:`rotorsim.reference.fit.fit_table6`. The published table is read by
+:func:`rotorsim.reference.tables.read_table6`.
 """
 
 from __future__ import annotations
 
-import csv
-import itertools
 import math
 from dataclasses import dataclass, replace
-from importlib import resources
 
 import numpy as np
-import scipy.optimize
 
-from rotorsim.analysis.modal import EigenvalueViews
+from rotorsim.common.modes import Modes
+from rotorsim.reference.tables import Table6Row, read_table6
 from rotorsim.spec import DOF_KINDS, BeamSection, BladeSpec, RotorSpec
 
 __all__ = [
     "PAPER_DOFS",
-    "AnalyticModes",
     "DoublePendulumMatrices",
     "DoublePendulumParams",
-    "Table6Fit",
-    "Table6Row",
+    "Table6Row",  # re-exported from .tables: rotorsim.validate reads it here
     "double_pendulum_frequencies",
     "double_pendulum_matrices",
     "equilibrium_stretch",
-    "fit_table6",
     "modes_from_matrices",
-    "read_table6",
+    "read_table6",  # re-exported from .tables, as Table6Row
 ]
 
 #: The paper's DOF order (eq. 2).
@@ -103,34 +98,6 @@ _KIND_OF = {"u": "axial", "gamma": "lag", "alpha": "torsion", "beta": "flap"}
 # ------------------------------------------------------------------ results
 
 
-@dataclass(frozen=True)
-class AnalyticModes(EigenvalueViews):
-    """Eigenvalues of an analytic model at one rotor speed, ascending in frequency.
-
-    Attributes
-    ----------
-    speed_hz : float
-        Rotor speed n [Hz].
-    model : str
-        Which analytic model (``"double-pendulum"``, ``"articulated"``, ``"coleman"``).
-    eigenvalues : numpy.ndarray
-        Complex continuous eigenvalues lambda [1/s], one per mode: those with
-        Im > 0, and each real one (a mode of zero frequency), sorted by
-        (Im, Re) like :class:`rotorsim.Modes`.
-    dof_names : tuple of str
-        The model's DOFs.
-    frame : str
-        ``"rotating"`` (every model here) or ``"fixed"``.
-    """
-
-    speed_hz: float
-    model: str
-    eigenvalues: np.ndarray
-    dof_names: tuple[str, ...]
-    frame: str = "rotating"
-
-
-
 def modes_from_matrices(
     mass: np.ndarray,
     damping: np.ndarray,
@@ -139,8 +106,12 @@ def modes_from_matrices(
     speed_hz: float,
     model: str,
     dof_names: tuple[str, ...],
-) -> AnalyticModes:
-    """Eigenvalues of ``M q'' + D q' + K q = 0`` as :class:`AnalyticModes`.
+) -> Modes:
+    """Eigenvalues of ``M q'' + D q' + K q = 0`` as :class:`~rotorsim.common.modes.Modes`.
+
+    Eigenvalues only (no shapes, labels or weights): those with Im > 0 and
+    each real one (a mode of zero frequency), sorted by (Im, Re) like the
+    MBS modes; method ``analytic-<model>``, rotating frame.
 
     Parameters
     ----------
@@ -162,8 +133,8 @@ def modes_from_matrices(
     lam = np.where(real, lam.real + 0j, lam)
     lam = lam[(lam.imag > 0) | real]
     lam = lam[np.lexsort((lam.real, lam.imag))]
-    return AnalyticModes(speed_hz=float(speed_hz), model=model, eigenvalues=lam,
-                         dof_names=tuple(dof_names))
+    return Modes(speed_hz=float(speed_hz), method=f"analytic-{model}", eigenvalues=lam,
+                 dof_names=tuple(dof_names))
 
 
 # ------------------------------------------------------------------ parameters
@@ -437,12 +408,12 @@ def double_pendulum_matrices(params: DoublePendulumParams, speed_hz: float = 0.0
 
 
 def double_pendulum_frequencies(params: DoublePendulumParams, speed_hz: float, *,
-                                prestretch: bool = True) -> AnalyticModes:
+                                prestretch: bool = True) -> Modes:
     """Rotating-frame modes of the pendulum at ``speed_hz`` [Hz] (absent DOFs struck).
 
     Returns
     -------
-    AnalyticModes
+    Modes
         ``frequencies_hz`` ascending [Hz]; DOFs in the paper's order.
     """
     mats = double_pendulum_matrices(params, speed_hz, prestretch=prestretch)
@@ -452,117 +423,3 @@ def double_pendulum_frequencies(params: DoublePendulumParams, speed_hz: float, *
                                mats.effective_stiffness[sub], speed_hz=speed_hz,
                                model="double-pendulum",
                                dof_names=tuple(PAPER_DOFS[i] for i in keep))
-
-
-# ------------------------------------------------------------------ Table 6
-
-
-@dataclass(frozen=True)
-class Table6Row:
-    """One published frequency of Table 6 [Hz] (rotating frame)."""
-
-    speed_hz: float
-    index: int
-    analytical_hz: float
-    gyrblad_hz: float
-    simpack_hz: float
-
-
-def read_table6() -> list[Table6Row]:
-    """The eight rows of Table 6 (package data ``table6_double_pendulum.csv``)."""
-    text = (resources.files("rotorsim.reference")
-            .joinpath("data/table6_double_pendulum.csv").read_text())
-    rows = csv.DictReader(line for line in text.splitlines() if not line.startswith("#"))
-    return [Table6Row(float(r["speed_hz"]), int(r["index"]), float(r["analytical_hz"]),
-                      float(r["gyrblad_hz"]), float(r["simpack_hz"])) for r in rows]
-
-
-@dataclass(frozen=True)
-class Table6Fit:
-    """Least-squares recovery of Table 6's spring constants.
-
-    Attributes
-    ----------
-    frequencies_hz : tuple of 4 float
-        Best (c1, c4, c5, c6) [Hz] (axial, torsion, flap, lag) in the
-        convention k_i = (2 pi c_i)^2 m_i.
-    max_residual_hz : float
-        Largest |model - published| over the eight frequencies [Hz].
-    residuals_hz : tuple of float
-        Model minus published, Table 6's rows sorted by frequency per speed [Hz].
-    minima : tuple of (tuple of 4 float, float)
-        Distinct local minima found, (c, max residual), best first.
-    prestretch : bool
-        Which linearisation was fitted.
-    """
-
-    frequencies_hz: tuple[float, float, float, float]
-    max_residual_hz: float
-    residuals_hz: tuple[float, ...]
-    minima: tuple[tuple[tuple[float, ...], float], ...]
-    prestretch: bool
-
-
-def _table6_residual(c: np.ndarray, published: dict[float, np.ndarray],
-                     prestretch: bool) -> np.ndarray:
-    params = DoublePendulumParams.paper(tuple(c))
-    out = []
-    for speed, pub in published.items():
-        f = double_pendulum_frequencies(params, speed, prestretch=prestretch).frequencies_hz
-        f = np.sort(f)[: len(pub)]
-        out.append(np.pad(f, (0, len(pub) - len(f))) - pub)
-    return np.concatenate(out)
-
-
-def fit_table6(*, prestretch: bool = False, n_random: int = 0, seed: int = 0) -> Table6Fit:
-    """Fit (c1, c4, c5, c6) to the eight ANALYTICAL frequencies of Table 6.
-
-    Geometry l/b/h = 4/4/2 m per body is given; m cancels. The model's four
-    lowest frequencies at each speed are compared, sorted, to the published
-    ones. Starts: every assignment of the four published rest frequencies to
-    the four DOF kinds (at rest each kind's lowest mode is proportional to
-    its c), plus ``n_random`` log-uniform starts in [0.2, 5] Hz.
-
-    Parameters
-    ----------
-    prestretch : bool
-        Fit the stretched (True) or the paper's unstretched (False) linearisation.
-    n_random : int
-        Extra random starts.
-    seed : int
-        Seed of the random starts.
-    """
-    rows = read_table6()
-    published = {sp: np.sort([r.analytical_hz for r in rows if r.speed_hz == sp])
-                 for sp in sorted({r.speed_hz for r in rows})}
-    # Lowest rest frequency per kind at c = 1 Hz, in (axial, torsion, flap, lag) order.
-    per_kind = []
-    for kind in ("axial", "torsion", "flap", "lag"):
-        only = replace(DoublePendulumParams.paper(), dofs=(kind,))
-        per_kind.append(double_pendulum_frequencies(only, 0.0).frequencies_hz[0])
-    starts = [np.array(p) / np.array(per_kind)
-              for p in sorted(set(itertools.permutations(published[0.0])))]
-    rng = np.random.default_rng(seed)
-    starts += [np.exp(rng.uniform(math.log(0.2), math.log(5.0), 4)) for _ in range(n_random)]
-    minima: dict[tuple[float, ...], float] = {}
-    for c0 in starts:
-        try:
-            res = scipy.optimize.least_squares(
-                lambda x: _table6_residual(np.exp(x), published, prestretch), np.log(c0),
-                xtol=1e-13, ftol=1e-13, gtol=1e-13)
-        except (ValueError, np.linalg.LinAlgError):
-            continue
-        key = tuple(round(float(v), 4) for v in np.exp(res.x))
-        err = float(np.max(np.abs(res.fun)))
-        if key not in minima or err < minima[key]:
-            minima[key] = err
-    ranked = sorted(minima.items(), key=lambda kv: kv[1])
-    best = np.array(ranked[0][0])
-    res = scipy.optimize.least_squares(
-        lambda x: _table6_residual(np.exp(x), published, prestretch), np.log(best),
-        xtol=1e-14, ftol=1e-14, gtol=1e-14)
-    c1, c4, c5, c6 = (float(v) for v in np.exp(res.x))
-    return Table6Fit(frequencies_hz=(c1, c4, c5, c6),
-                     max_residual_hz=float(np.max(np.abs(res.fun))),
-                     residuals_hz=tuple(float(v) for v in res.fun),
-                     minima=tuple(ranked), prestretch=prestretch)

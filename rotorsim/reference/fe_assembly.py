@@ -25,6 +25,7 @@ import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
 
+from rotorsim.build.physics import hub_stiffness
 from rotorsim.spec import RotorSpec
 
 __all__ = [
@@ -340,7 +341,7 @@ def assemble(rotor: RotorSpec, speed_hz: float, n_elements: int, axial_force: st
     hub_i = np.diag(hub.inertia) if hub is not None else np.zeros((3, 3))
     hub_mats = section_terms(hub.mass if hub is not None else 0.0, hub_i, 0.0, np.zeros(()),
                              0.0, omega)
-    k_hub = np.array(rotor.hub_stiffness(), dtype=float)
+    k_hub = np.array(hub_stiffness(rotor), dtype=float)
     rigid = ~np.isfinite(k_hub)
     k_spring = np.diag(np.where(rigid, 0.0, k_hub))
     c_hub = np.diag(hub.damping) if hub is not None else np.zeros((6, 6))

@@ -1,4 +1,8 @@
-"""The seed paper's tables (clean CSV transcriptions shipped as package data)."""
+"""The seed paper's tables (clean CSV transcriptions shipped as package data).
+
+Tables 7-10 (frequencies of the blade and the 4-blade rotor) by
+:func:`read_table`, Table 6 (the double pendulum) by :func:`read_table6`.
+"""
 
 from __future__ import annotations
 
@@ -6,7 +10,8 @@ import csv
 from dataclasses import dataclass
 from importlib import resources
 
-__all__ = ["TABLES", "TableRow", "family_of", "read_table"]
+__all__ = ["TABLES", "Table6Row", "TableRow", "family_of", "match_modes", "read_table",
+           "read_table6"]
 
 #: Table name -> (case, rotor speed [Hz]).
 TABLES: dict[str, tuple[str, float]] = {
@@ -75,3 +80,23 @@ def match_modes(rows: list[TableRow], labels: list, frequencies_hz: list[float]
         out.append((row, cand[i] if i < len(cand) else None))
         taken[key] = i + 1
     return sorted(out, key=lambda p: p[0].index)
+
+
+@dataclass(frozen=True)
+class Table6Row:
+    """One published frequency of Table 6 [Hz] (rotating frame)."""
+
+    speed_hz: float
+    index: int
+    analytical_hz: float
+    gyrblad_hz: float
+    simpack_hz: float
+
+
+def read_table6() -> list[Table6Row]:
+    """The eight rows of Table 6 (package data ``table6_double_pendulum.csv``)."""
+    text = (resources.files("rotorsim.reference")
+            .joinpath("data/table6_double_pendulum.csv").read_text())
+    rows = csv.DictReader(line for line in text.splitlines() if not line.startswith("#"))
+    return [Table6Row(float(r["speed_hz"]), int(r["index"]), float(r["analytical_hz"]),
+                      float(r["gyrblad_hz"]), float(r["simpack_hz"])) for r in rows]

@@ -13,6 +13,11 @@ The state is sampled every ``log_every`` steps into a :class:`SimResult`
 and, with ``out``, into an MCAP log (:mod:`rotorsim.sim.log`). A NaN, a
 MuJoCo warning or an amplitude beyond the bounds stops the run with status
 ``"diverged"`` and a reason; the log is closed properly in every case.
+
+:func:`simulate` checks its arguments into a plan of whole steps, compiles
+the model, makes the perturbation concrete (:mod:`rotorsim.sim.perturb`)
+and runs the stepping loop, which samples through a
+:class:`~rotorsim.sim.probe.Probe`.
 """
 
 from __future__ import annotations
@@ -20,7 +25,6 @@ from __future__ import annotations
 import json
 import math
 import platform
-import sys
 import time
 from dataclasses import dataclass
 from importlib.metadata import PackageNotFoundError, version
@@ -29,9 +33,11 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from rotorsim.build import blade_layout, fingerprint, omega_max_estimate, sim_timestep, to_xml
-from rotorsim.build.names import DRIVE_JOINT, HUB_BODY, ROTOR_BODY
+from rotorsim.build import fingerprint, omega_max_estimate, sim_timestep, to_xml
+from rotorsim.progress import ProgressBar
 from rotorsim.sim.log import DEFAULT_CHUNK_SIZE, LogWriter
+from rotorsim.sim.perturb import Kick, Perturbation, prepare_kick
+from rotorsim.sim.probe import Probe
 from rotorsim.spec import RotorSpec, dumps_toml
 
 __all__ = ["INTEGRATORS", "Perturbation", "SimResult", "TrajectoryViews", "simulate"]
@@ -53,7 +59,6 @@ LOG_INTERVAL = 0.02
 # of the 4 x 4 demo model's run (measured 1 %; 54 % at 5 ms).
 #: Highest rate [Hz] of ``/tf`` messages by default.
 TF_RATE = 25.0
-_PULSE_S = 0.01
 
 
 def _version(dist: str) -> str:
@@ -61,73 +66,6 @@ def _version(dist: str) -> str:
         return version(dist)
     except PackageNotFoundError:
         return "unknown"
-
-
-@dataclass(frozen=True)
-class Perturbation:
-    """The disturbance applied at t_p = spinup_s + hold_s.
-
-    Text form (``--perturb``): ``none``; ``hub:J[:DEG]`` -- a force pulse of
-    impulse J [N s] on the hub node, in the fixed-frame direction DEG
-    [degrees from x, default 0], lasting ``pulse_s`` (10 ms); ``lag:K:RAD``
-    -- an initial lag deflection of blade K: its lag joints are turned by
-    angles proportional to (L - x_i) (the static tip-load shape, mostly the
-    first lag mode) summing to RAD [rad], velocities unchanged.
-
-    Attributes
-    ----------
-    kind : str
-        ``"none"``, ``"hub"`` or ``"lag"``.
-    impulse_ns : float
-        Hub impulse J [N s].
-    direction_deg : float
-        Direction of the hub impulse in the fixed frame [deg].
-    pulse_s : float
-        Duration of the hub force pulse [s] (rounded to whole steps, at
-        least one; the force is J / (steps * dt), so the impulse is exact).
-    blade : int
-        Blade deflected by a lag perturbation.
-    angle_rad : float
-        Sum of the lag joint angles added [rad].
-    """
-
-    kind: str = "hub"
-    impulse_ns: float = 10.0
-    direction_deg: float = 0.0
-    pulse_s: float = _PULSE_S
-    blade: int = 0
-    angle_rad: float = 0.0
-
-    @classmethod
-    def parse(cls, text: str) -> Perturbation:
-        """Parse ``none``, ``hub:J[:DEG]`` or ``lag:K:RAD``; ValueError otherwise."""
-        parts = [p.strip() for p in str(text).strip().split(":")]
-        kind = parts[0].lower()
-        try:
-            if kind == "none" and len(parts) == 1:
-                return cls(kind="none", impulse_ns=0.0)
-            if kind == "hub" and len(parts) in (2, 3):
-                vals = [float(p) for p in parts[1:]]
-                if not all(math.isfinite(v) for v in vals):
-                    raise ValueError
-                return cls(kind="hub", impulse_ns=vals[0],
-                           direction_deg=vals[1] if len(vals) > 1 else 0.0)
-            if kind == "lag" and len(parts) == 3:
-                angle = float(parts[2])
-                if not math.isfinite(angle) or int(parts[1]) < 0:
-                    raise ValueError
-                return cls(kind="lag", impulse_ns=0.0, blade=int(parts[1]), angle_rad=angle)
-        except ValueError:
-            pass
-        raise ValueError(f"bad perturbation {text!r}: use none, hub:IMPULSE_Ns[:DIRECTION_deg] "
-                         "or lag:BLADE:RAD")
-
-    def __str__(self) -> str:
-        if self.kind == "hub":
-            return f"hub:{self.impulse_ns!r}:{self.direction_deg!r}"
-        if self.kind == "lag":
-            return f"lag:{self.blade}:{self.angle_rad!r}"
-        return "none"
 
 
 class TrajectoryViews:
@@ -231,94 +169,6 @@ def _smootherstep(s: float) -> float:
     return s * s * s * (s * (6.0 * s - 15.0) + 10.0)
 
 
-def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    w1, x1, y1, z1 = a.T
-    w2, x2, y2, z2 = b.T
-    return np.stack([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
-                     w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
-                     w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2], axis=1)
-
-
-class _Probe:
-    """Indices and rest geometry for sampling a rotor model's state."""
-
-    def __init__(self, model: mujoco.MjModel, rotor: RotorSpec) -> None:
-        if not (model.nq == model.nv == model.njnt):
-            raise ValueError("rotorsim models have one hinge or slide per joint (nq == nv)")
-        obj = mujoco.mjtObj
-        self.names = [mujoco.mj_id2name(model, obj.mjOBJ_JOINT, j) for j in range(model.njnt)]
-        self.drive = self.names.index(DRIVE_JOINT)
-        self.hub_body = mujoco.mj_name2id(model, obj.mjOBJ_BODY, HUB_BODY)
-        self.hub_joints = [(n, i) for i, n in enumerate(self.names) if n.startswith("hub/")]
-        attach = self.hub_body if self.hub_body >= 0 else mujoco.mj_name2id(
-            model, obj.mjOBJ_BODY, ROTOR_BODY)
-        self.attach = attach
-        self.n_blades = rotor.n_blades
-        self.tips = np.array([mujoco.mj_name2id(model, obj.mjOBJ_SITE, f"blade{k}/tip")
-                              for k in range(rotor.n_blades)])
-        psi = 2.0 * np.pi * np.arange(rotor.n_blades) / rotor.n_blades
-        self.cos, self.sin = np.cos(psi), np.sin(psi)
-        self.parents = model.body_parentid[1:].copy()
-        body = [mujoco.mj_id2name(model, obj.mjOBJ_BODY, b) or f"body{b}"
-                for b in range(model.nbody)]
-        body[0] = "world"
-        self.frames = [(body[b], body[int(model.body_parentid[b])]) for b in range(1, model.nbody)]
-        data = mujoco.MjData(model)
-        mujoco.mj_kinematics(model, data)
-        self.hub0 = data.xpos[self.hub_body].copy() if self.hub_body >= 0 else np.zeros(3)
-        self.tip0 = self._local_tips(data)
-
-    def _local_tips(self, data: mujoco.MjData) -> np.ndarray:
-        rot = data.xmat[self.attach].reshape(3, 3)
-        return (data.site_xpos[self.tips] - data.xpos[self.attach]) @ rot
-
-    def hub(self, data: mujoco.MjData) -> np.ndarray:
-        """Hub node displacement in the fixed frame [m]."""
-        if self.hub_body < 0:
-            return np.zeros(3)
-        return data.xpos[self.hub_body] - self.hub0
-
-    def tip(self, data: mujoco.MjData) -> np.ndarray:
-        """(n_blades, 3) radial, lag, flap tip deflections [m]."""
-        d = self._local_tips(data) - self.tip0
-        return np.stack([self.cos * d[:, 0] + self.sin * d[:, 1],
-                         -self.sin * d[:, 0] + self.cos * d[:, 1], d[:, 2]], axis=1)
-
-    def transforms(self, data: mujoco.MjData) -> tuple[list[list[float]], list[list[float]]]:
-        """Every body's pose relative to its parent: translations [m], quaternions (w, x, y, z)."""
-        par = self.parents
-        rot = data.xmat.reshape(-1, 3, 3)[par]
-        trans = np.einsum("nji,nj->ni", rot, data.xpos[1:] - data.xpos[par])
-        conj = data.xquat[par] * np.array([1.0, -1.0, -1.0, -1.0])
-        return trans.tolist(), _quat_mul(conj, data.xquat[1:]).tolist()
-
-
-class _Progress:
-    """A one-line progress bar on stderr, redrawn at most five times a second."""
-
-    def __init__(self, total_s: float, enabled: bool) -> None:
-        self.total, self.enabled = total_s, enabled
-        self.start = self.last = time.perf_counter()
-
-    def update(self, t: float, force: bool = False) -> None:
-        now = time.perf_counter()
-        if not self.enabled or (now - self.last < 0.2 and not force):
-            return
-        self.last = now
-        frac = min(t / self.total, 1.0) if self.total > 0 else 1.0
-        bar = "#" * int(30 * frac)
-        rate = t / (now - self.start) if now > self.start else 0.0
-        sys.stderr.write(f"\r[{bar:<30}] {100 * frac:5.1f}%  t = {t:.3f} / {self.total:g} s  "
-                         f"{rate:.3g} sim-s/s ")
-        sys.stderr.flush()
-
-    def close(self, t: float) -> None:
-        if self.enabled:
-            self.update(t, force=True)
-            sys.stderr.write("\n")
-
-
 def _check_number(name: str, value: float, *, positive: bool = False) -> float:
     v = float(value)
     if not math.isfinite(v) or v < 0 or (positive and v == 0):
@@ -327,19 +177,304 @@ def _check_number(name: str, value: float, *, positive: bool = False) -> float:
     return v
 
 
-def _lag_offsets(model: mujoco.MjModel, rotor: RotorSpec, names: list[str],
-                 p: Perturbation) -> list[tuple[int, float]]:
-    if "lag" not in rotor.blade.dofs:
-        raise ValueError("perturbation lag:...: the blades have no lag DOF")
-    if p.blade >= rotor.n_blades:
-        raise ValueError(f"perturbation lag:{p.blade}:...: the rotor has blades 0 .. "
-                         f"{rotor.n_blades - 1}")
-    prefix = f"blade{p.blade}/"
-    idx = [i for i, n in enumerate(names) if n.startswith(prefix) and n.endswith("/lag")]
-    _, bodies = blade_layout(rotor.blade)
-    weights = np.array([rotor.blade.length - x for x, _ in bodies])
-    weights *= p.angle_rad / weights.sum()
-    return list(zip(idx, weights.tolist(), strict=True))
+@dataclass(frozen=True)
+class _Plan:
+    """A run's checked numbers: the phases in whole steps, sampling and bounds.
+
+    Times are in steps of ``dt`` [s]: ``n_spin`` ends the spin-up,
+    ``n_pert`` is the perturbation, ``n_total`` the end of the run.
+    """
+
+    speed_hz: float
+    duration_s: float
+    spinup_s: float
+    hold_s: float
+    perturbation: Perturbation
+    integrator: str
+    mj_integrator: mujoco.mjtIntegrator
+    dt: float
+    n_total: int
+    n_spin: int
+    n_pert: int
+    log_every: int
+    tf_every: int
+    max_hub_m: float
+    max_angle_rad: float
+
+    @property
+    def omega(self) -> float:
+        """Target rotor speed Omega [rad/s]."""
+        return 2.0 * math.pi * self.speed_hz
+
+    @property
+    def t_pert(self) -> float:
+        """Time of the perturbation [s]."""
+        return self.n_pert * self.dt
+
+    def ns(self, step: int) -> int:
+        """Time of ``step`` [ns], the log's clock."""
+        return int(round(step * self.dt * 1e9))
+
+
+def _timestep(rotor: RotorSpec, integrator: str, dt: float | None
+              ) -> tuple[mujoco.mjtIntegrator, float]:
+    """MuJoCo integrator and time step [s], refused beyond the integrator's stability limit."""
+    if integrator not in INTEGRATORS:
+        raise ValueError(f"unknown integrator {integrator!r} "
+                         f"(choose from {', '.join(INTEGRATORS)})")
+    mj_integrator, limit = INTEGRATORS[integrator]
+    # RK4 is explicit in the joint damping too; the Euler family is not.
+    damped = integrator == "rk4"
+    dt = sim_timestep(rotor, damped=damped) if dt is None else _check_number("dt", dt,
+                                                                             positive=True)
+    w_max = omega_max_estimate(rotor, damped=damped)
+    if dt * w_max > limit:
+        raise ValueError(f"dt = {dt:g} s is beyond the {integrator} stability limit "
+                         f"{limit:g} / omega_max = {limit / w_max:.3g} s")
+    return mj_integrator, dt
+
+
+def _plan(rotor: RotorSpec, speed_hz: float, duration_s: float, spinup_s: float,
+          hold_s: float, perturb: str | Perturbation, dt: float | None, integrator: str,
+          log_every: int | None, tf_every: int | None, max_hub_m: float,
+          max_angle_rad: float) -> _Plan:
+    """Check :func:`simulate`'s arguments and turn the times into steps."""
+    speed_hz = _check_number("speed_hz", speed_hz)
+    duration_s = _check_number("duration_s", duration_s, positive=True)
+    spinup_s = _check_number("spinup_s", spinup_s)
+    hold_s = _check_number("hold_s", hold_s)
+    max_hub_m = _check_number("max_hub_m", max_hub_m, positive=True)
+    max_angle_rad = _check_number("max_angle_rad", max_angle_rad, positive=True)
+    pert = Perturbation.of(perturb)
+    mj_integrator, dt = _timestep(rotor, integrator, dt)
+    n_total = int(round(duration_s / dt))
+    if n_total < 1:
+        raise ValueError(f"duration_s = {duration_s:g} s is shorter than one step ({dt:g} s)")
+    log_every = max(1, int(round(LOG_INTERVAL / dt))) if log_every is None else int(log_every)
+    if log_every < 1:
+        raise ValueError(f"log_every must be at least 1, got {log_every}")
+    if tf_every is None:
+        tf_every = max(1, math.ceil(1.0 / (TF_RATE * log_every * dt)))
+    n_pert = int(round((spinup_s + hold_s) / dt))
+    if pert.kind != "none" and n_pert >= n_total:
+        raise ValueError(f"the perturbation at t = {spinup_s + hold_s:g} s comes after the end "
+                         f"of the run (duration {duration_s:g} s)")
+    return _Plan(speed_hz=speed_hz, duration_s=duration_s, spinup_s=spinup_s, hold_s=hold_s,
+                 perturbation=pert, integrator=integrator, mj_integrator=mj_integrator, dt=dt,
+                 n_total=n_total, n_spin=int(round(spinup_s / dt)), n_pert=n_pert,
+                 log_every=log_every, tf_every=tf_every, max_hub_m=max_hub_m,
+                 max_angle_rad=max_angle_rad)
+
+
+def _run_metadata(rotor: RotorSpec, plan: _Plan, model: mujoco.MjModel,
+                  probe: Probe) -> dict[str, str]:
+    """The log's ``run`` metadata record (``docs/log-format.md``): all text, in this order."""
+    return {
+        "format": "rotorsim-sim/1", "case": rotor.name, "spec_toml": dumps_toml(rotor),
+        "fingerprint": fingerprint(model), "rotorsim_version": _version("rotorsim"),
+        "mujoco_version": mujoco.__version__, "mcap_version": _version("mcap"),
+        "numpy_version": np.__version__, "python_version": platform.python_version(),
+        "integrator": plan.integrator, "timestep_s": repr(plan.dt),
+        "log_every": str(plan.log_every), "log_interval_s": repr(plan.log_every * plan.dt),
+        "tf_every": str(plan.tf_every), "speed_hz": repr(plan.speed_hz),
+        "omega_rad_s": repr(plan.omega), "duration_s": repr(plan.duration_s),
+        "spinup_s": repr(plan.spinup_s), "hold_s": repr(plan.hold_s),
+        "perturb": str(plan.perturbation), "perturb_time_s": repr(plan.t_pert),
+        "n_steps": str(plan.n_total), "max_hub_m": repr(plan.max_hub_m),
+        "max_angle_rad": repr(plan.max_angle_rad), "n_blades": str(rotor.n_blades),
+        "joint_names": json.dumps(probe.names),
+        "governor": "drive servo target: smootherstep 0 -> omega over spinup_s",
+    }
+
+
+def _progress(plan: _Plan, enabled: bool) -> ProgressBar:
+    """The run's bar: simulated time [s] against the run's length, and the rate."""
+
+    def describe(t: float, total: float, elapsed_s: float) -> str:
+        frac = min(t / total, 1.0) if total > 0 else 1.0
+        rate = t / elapsed_s if elapsed_s > 0 else 0.0
+        return f"{100 * frac:5.1f}%  t = {t:.3f} / {total:g} s  {rate:.3g} sim-s/s "
+
+    # At most five redraws a second: a redraw per sample would cost more
+    # than the sample on small models.
+    return ProgressBar(plan.n_total * plan.dt, describe=describe, min_interval_s=0.2,
+                       enabled=enabled)
+
+
+class _Run:
+    """One run's stepping loop: drive target, events, samples, divergence checks.
+
+    Parameters
+    ----------
+    model : mujoco.MjModel
+        The compiled model, time step and integrator set.
+    probe : Probe
+        Its sampling indices.
+    plan : _Plan
+        The run's numbers.
+    kick : Kick
+        The perturbation, made concrete for this model.
+    writer : LogWriter or None
+        The MCAP log, if one is written.
+    """
+
+    def __init__(self, model: mujoco.MjModel, probe: Probe, plan: _Plan, kick: Kick,
+                 writer: LogWriter | None) -> None:
+        self.model, self.probe, self.plan, self.kick, self.writer = (
+            model, probe, plan, kick, writer)
+        self.data = mujoco.MjData(model)
+        self.rec: dict[str, list] = {"t": [], "qpos": [], "qvel": [], "hub": [], "tip": []}
+        self.step = 0
+        # Steps at which something changes: mj_step may take several steps
+        # at once between samples, but never across one of these.
+        self.bounds = sorted({plan.n_spin, plan.n_pert, kick.release_step, plan.n_total})
+
+    def _event(self, step: int, kind: str, text: str) -> None:
+        if self.writer is not None:
+            self.writer.event(self.plan.ns(step), kind, text)
+
+    def sample(self) -> str:
+        """Record (and log) the state; returns a divergence reason or ""."""
+        data, probe, plan = self.data, self.probe, self.plan
+        mujoco.mj_kinematics(self.model, data)  # poses of the current qpos, not the step's start
+        t_ns = plan.ns(self.step)
+        qpos, qvel = data.qpos.tolist(), data.qvel.tolist()
+        hub, tip = probe.hub(data), probe.tip(data)
+        rec = self.rec
+        rec["t"].append(t_ns)
+        rec["qpos"].append(qpos)
+        rec["qvel"].append(qvel)
+        rec["hub"].append(hub.tolist())
+        rec["tip"].append(tip.tolist())
+        if self.writer is not None:
+            tf = probe.transforms(data) if (len(rec["t"]) - 1) % plan.tf_every == 0 else None
+            self.writer.sample(t_ns, qpos, qvel, rec["hub"][-1], rec["tip"][-1], tf)
+        return self._out_of_bounds(hub, t_ns)
+
+    def _out_of_bounds(self, hub: np.ndarray, t_ns: int) -> str:
+        plan, hinges, q = self.plan, self.probe.hinges, self.data.qpos
+        r = float(np.hypot(hub[0], hub[1]))
+        if r > plan.max_hub_m or abs(hub[2]) > plan.max_hub_m:
+            return (f"hub displacement {max(r, abs(hub[2])):.4g} m exceeds max_hub_m = "
+                    f"{plan.max_hub_m:g} m at t = {t_ns / 1e9:.4f} s")
+        if hinges.size:
+            a = np.abs(q[hinges])
+            j = int(np.argmax(a))
+            if a[j] > plan.max_angle_rad:
+                return (f"joint {self.probe.names[hinges[j]]} at {q[hinges[j]]:.4g} rad exceeds "
+                        f"max_angle_rad = {plan.max_angle_rad:g} rad at t = {t_ns / 1e9:.4f} s")
+        return ""
+
+    def health(self) -> str:
+        """A reason if the state blew up by now, else ""."""
+        # MuJoCo checks qpos, qvel and qacc for NaN / huge values in every
+        # step, warns and resets the state; a non-zero count means it blew up.
+        data, t = self.data, self.plan.ns(self.step) / 1e9
+        counts = data.warning.number
+        if counts.any():
+            name = mujoco.mjtWarning(int(np.argmax(counts > 0))).name
+            return f"MuJoCo warning {name} (the state blew up) by t = {t:.4f} s"
+        if not math.isfinite(float(data.qpos.sum() + data.qvel.sum())):
+            return f"NaN or Inf in the state by t = {t:.4f} s"
+        return ""
+
+    def advance(self) -> None:
+        """Set the drive target, fire the events due now, step to the next sample or event."""
+        plan, data, kick, i = self.plan, self.data, self.kick, self.step
+        if i < plan.n_spin:
+            # One step at a time during the ramp: the target changes every step.
+            data.ctrl[0] = plan.omega * _smootherstep(i / plan.n_spin)
+            nstep = 1
+        else:
+            data.ctrl[0] = plan.omega
+            nxt = (i // plan.log_every + 1) * plan.log_every
+            nstep = min([nxt] + [b for b in self.bounds if b > i]) - i
+        if i == plan.n_spin:
+            self._event(i, "at_speed", f"drive target {plan.omega:.6g} rad/s")
+        if i == kick.step and kick.kind != "none":
+            kick.apply(data)
+            self._event(i, "perturb", kick.text)
+        if i == kick.release_step:
+            kick.release(data)
+        mujoco.mj_step(self.model, data, nstep)
+        self.step = i + nstep
+
+    def _loop(self, bar: ProgressBar) -> str:
+        plan = self.plan
+        self._event(0, "spinup",
+                    f"drive target 0 -> {plan.omega:.6g} rad/s over {plan.spinup_s:g} s")
+        reason = self.sample()
+        while self.step < plan.n_total and not reason:
+            self.advance()
+            reason = self.health()
+            if reason:
+                break
+            if self.step % plan.log_every == 0 or self.step == plan.n_total:
+                reason = self.sample()
+                bar.update(self.step * plan.dt)
+        return reason
+
+    def execute(self, bar: ProgressBar) -> tuple[str, str, float]:
+        """Run to the end, a divergence or Ctrl-C; the log is closed in every case.
+
+        Returns
+        -------
+        status : str
+            ``"ok"``, ``"diverged"`` or ``"interrupted"``.
+        reason : str
+            Why it stopped early ("" when ok).
+        wall_s : float
+            Wall-clock time of the loop, logging and closing the log [s].
+        """
+        status, reason = "ok", ""
+        wall0 = time.perf_counter()
+        try:
+            reason = self._loop(bar)
+            if reason:
+                status = "diverged"
+        except KeyboardInterrupt:
+            status = "interrupted"
+            reason = f"interrupted by the user at t = {self.plan.ns(self.step) / 1e9:.4f} s"
+        finally:
+            self._close_log(status, reason)
+            wall = time.perf_counter() - wall0
+            bar.close(self.step * self.plan.dt)
+        return status, reason, wall
+
+    def _close_log(self, status: str, reason: str) -> None:
+        if self.writer is None:
+            return
+        t_ns = self.plan.ns(self.step)
+        if status != "ok":
+            self._event(self.step, status, reason)
+        else:
+            self._event(self.step, "end", f"{self.step} steps")
+        self.writer.close({"status": status, "reason": reason, "end_time_s": repr(t_ns / 1e9),
+                           "steps": str(self.step)})
+
+    def result(self, rotor: RotorSpec, status: str, reason: str, wall_s: float,
+               log_path: Path | None) -> SimResult:
+        """The samples as a :class:`SimResult`."""
+        plan, rec, n = self.plan, self.rec, len(self.rec["t"])
+        return SimResult(
+            case=rotor.name, speed_hz=float(plan.speed_hz), dt=plan.dt,
+            integrator=plan.integrator, log_every=plan.log_every,
+            perturb=str(plan.perturbation), perturb_time_s=plan.t_pert,
+            time=np.array(rec["t"], dtype=np.int64) / 1e9, joint_names=tuple(self.probe.names),
+            qpos=np.array(rec["qpos"], dtype=float).reshape(n, self.model.nq),
+            qvel=np.array(rec["qvel"], dtype=float).reshape(n, self.model.nv),
+            hub=np.array(rec["hub"], dtype=float).reshape(n, 3),
+            tip=np.array(rec["tip"], dtype=float).reshape(n, rotor.n_blades, 3),
+            status=status, reason=reason, steps=self.step, wall_s=wall_s, log_path=log_path,
+        )
+
+
+def _open_log(path: Path, rotor: RotorSpec, plan: _Plan, xml: str, model: mujoco.MjModel,
+              probe: Probe, chunk_size: int) -> LogWriter:
+    return LogWriter(path, run_metadata=_run_metadata(rotor, plan, model, probe), mjcf=xml,
+                     joint_names=probe.names, hub_joints=probe.hub_joints,
+                     drive_index=probe.drive, n_blades=rotor.n_blades, frames=probe.frames,
+                     chunk_size=chunk_size)
 
 
 def simulate(
@@ -388,7 +523,8 @@ def simulate(
         Steps between samples; default: the whole number of steps closest
         to 20 ms (at least 1).
     tf_every : int, optional
-        Samples between ``/tf`` messages; default: at most 50 per second.
+        Samples between ``/tf`` messages; default: at most :data:`TF_RATE`
+        (25) per second.
     max_hub_m : float
         Bound on the hub displacement [m]; beyond it the run diverged.
     max_angle_rad : float
@@ -407,181 +543,22 @@ def simulate(
     Raises
     ------
     ValueError
-        For bad numbers, a perturbation after the end of the run, a step
-        beyond the integrator's stability limit, or an unknown integrator.
+        For bad numbers, a perturbation after the end of the run or one the
+        rotor cannot take, a step beyond the integrator's stability limit,
+        or an unknown integrator.
     """
-    speed_hz = _check_number("speed_hz", speed_hz)
-    duration_s = _check_number("duration_s", duration_s, positive=True)
-    spinup_s = _check_number("spinup_s", spinup_s)
-    hold_s = _check_number("hold_s", hold_s)
-    max_hub_m = _check_number("max_hub_m", max_hub_m, positive=True)
-    max_angle_rad = _check_number("max_angle_rad", max_angle_rad, positive=True)
-    pert = perturb if isinstance(perturb, Perturbation) else Perturbation.parse(perturb)
-    if integrator not in INTEGRATORS:
-        raise ValueError(f"unknown integrator {integrator!r} "
-                         f"(choose from {', '.join(INTEGRATORS)})")
-    mj_integrator, limit = INTEGRATORS[integrator]
-    # RK4 is explicit in the joint damping too; the Euler family is not.
-    damped = integrator == "rk4"
-    dt = sim_timestep(rotor, damped=damped) if dt is None else _check_number("dt", dt,
-                                                                             positive=True)
-    w_max = omega_max_estimate(rotor, damped=damped)
-    if dt * w_max > limit:
-        raise ValueError(f"dt = {dt:g} s is beyond the {integrator} stability limit "
-                         f"{limit:g} / omega_max = {limit / w_max:.3g} s")
-    n_total = int(round(duration_s / dt))
-    if n_total < 1:
-        raise ValueError(f"duration_s = {duration_s:g} s is shorter than one step ({dt:g} s)")
-    log_every = max(1, int(round(LOG_INTERVAL / dt))) if log_every is None else int(log_every)
-    if log_every < 1:
-        raise ValueError(f"log_every must be at least 1, got {log_every}")
-    if tf_every is None:
-        tf_every = max(1, math.ceil(1.0 / (TF_RATE * log_every * dt)))
-    n_spin = int(round(spinup_s / dt))
-    n_pert = int(round((spinup_s + hold_s) / dt))
-    if pert.kind != "none" and n_pert >= n_total:
-        raise ValueError(f"the perturbation at t = {spinup_s + hold_s:g} s comes after the end "
-                         f"of the run (duration {duration_s:g} s)")
-    n_pulse = max(1, int(round(pert.pulse_s / dt)))
-
+    plan = _plan(rotor, speed_hz, duration_s, spinup_s, hold_s, perturb, dt, integrator,
+                 log_every, tf_every, max_hub_m, max_angle_rad)
     xml = to_xml(rotor)
     model = mujoco.MjModel.from_xml_string(xml)
-    model.opt.timestep = dt
-    model.opt.integrator = mj_integrator
-    probe = _Probe(model, rotor)
-    if pert.kind == "hub" and probe.hub_body < 0:
-        raise ValueError("perturbation hub:...: the rotor has no compliant hub")
-    lag = _lag_offsets(model, rotor, probe.names, pert) if pert.kind == "lag" else []
-    hinge = np.array([i for i, n in enumerate(probe.names) if i != probe.drive
-                      and model.jnt_type[i] == mujoco.mjtJoint.mjJNT_HINGE], dtype=int)
-    omega = 2.0 * math.pi * speed_hz
-    t_pert = n_pert * dt
-
-    writer = None
-    if out is not None:
-        run = {
-            "format": "rotorsim-sim/1", "case": rotor.name, "spec_toml": dumps_toml(rotor),
-            "fingerprint": fingerprint(model), "rotorsim_version": _version("rotorsim"),
-            "mujoco_version": mujoco.__version__, "mcap_version": _version("mcap"),
-            "numpy_version": np.__version__, "python_version": platform.python_version(),
-            "integrator": integrator, "timestep_s": repr(dt), "log_every": str(log_every),
-            "log_interval_s": repr(log_every * dt), "tf_every": str(tf_every),
-            "speed_hz": repr(speed_hz), "omega_rad_s": repr(omega),
-            "duration_s": repr(duration_s), "spinup_s": repr(spinup_s), "hold_s": repr(hold_s),
-            "perturb": str(pert), "perturb_time_s": repr(t_pert), "n_steps": str(n_total),
-            "max_hub_m": repr(max_hub_m), "max_angle_rad": repr(max_angle_rad),
-            "n_blades": str(rotor.n_blades), "joint_names": json.dumps(probe.names),
-            "governor": "drive servo target: smootherstep 0 -> omega over spinup_s",
-        }
-        writer = LogWriter(Path(out), run_metadata=run, mjcf=xml, joint_names=probe.names,
-                           hub_joints=probe.hub_joints, drive_index=probe.drive,
-                           n_blades=rotor.n_blades, frames=probe.frames, chunk_size=chunk_size)
-
-    data = mujoco.MjData(model)
-    rec: dict[str, list] = {"t": [], "qpos": [], "qvel": [], "hub": [], "tip": []}
-
-    def ns(step: int) -> int:
-        return int(round(step * dt * 1e9))
-
-    def sample(step: int) -> str:
-        """Record (and log) the state; returns a divergence reason or ""."""
-        mujoco.mj_kinematics(model, data)  # poses of the current qpos, not the step's start
-        t_ns = ns(step)
-        qpos, qvel = data.qpos.tolist(), data.qvel.tolist()
-        hub, tip = probe.hub(data), probe.tip(data)
-        rec["t"].append(t_ns)
-        rec["qpos"].append(qpos)
-        rec["qvel"].append(qvel)
-        rec["hub"].append(hub.tolist())
-        rec["tip"].append(tip.tolist())
-        if writer is not None:
-            tf = probe.transforms(data) if (len(rec["t"]) - 1) % tf_every == 0 else None
-            writer.sample(t_ns, qpos, qvel, rec["hub"][-1], rec["tip"][-1], tf)
-        r = float(np.hypot(hub[0], hub[1]))
-        if r > max_hub_m or abs(hub[2]) > max_hub_m:
-            return (f"hub displacement {max(r, abs(hub[2])):.4g} m exceeds max_hub_m = "
-                    f"{max_hub_m:g} m at t = {t_ns / 1e9:.4f} s")
-        if hinge.size:
-            a = np.abs(data.qpos[hinge])
-            j = int(np.argmax(a))
-            if a[j] > max_angle_rad:
-                return (f"joint {probe.names[hinge[j]]} at {data.qpos[hinge[j]]:.4g} rad exceeds "
-                        f"max_angle_rad = {max_angle_rad:g} rad at t = {t_ns / 1e9:.4f} s")
-        return ""
-
-    def health(step: int) -> str:
-        # MuJoCo checks qpos, qvel and qacc for NaN / huge values in every
-        # step, warns and resets the state; a non-zero count means it blew up.
-        counts = data.warning.number
-        if counts.any():
-            name = mujoco.mjtWarning(int(np.argmax(counts > 0))).name
-            return f"MuJoCo warning {name} (the state blew up) by t = {ns(step) / 1e9:.4f} s"
-        if not math.isfinite(float(data.qpos.sum() + data.qvel.sum())):
-            return f"NaN or Inf in the state by t = {ns(step) / 1e9:.4f} s"
-        return ""
-
-    bar = _Progress(n_total * dt, progress)
-    status, reason, i = "ok", "", 0
-    wall0 = time.perf_counter()
-    try:
-        if writer is not None:
-            writer.event(0, "spinup", f"drive target 0 -> {omega:.6g} rad/s over {spinup_s:g} s")
-        reason = sample(0)
-        bounds = sorted({n_spin, n_pert, n_pert + n_pulse, n_total})
-        while i < n_total and not reason:
-            if i < n_spin:
-                data.ctrl[0] = omega * _smootherstep(i / n_spin)
-                nstep = 1
-            else:
-                data.ctrl[0] = omega
-                nxt = (i // log_every + 1) * log_every
-                nstep = min([nxt] + [b for b in bounds if b > i]) - i
-            if i == n_spin and writer is not None:
-                writer.event(ns(i), "at_speed", f"drive target {omega:.6g} rad/s")
-            if i == n_pert and pert.kind != "none":
-                if pert.kind == "hub":
-                    force = pert.impulse_ns / (n_pulse * dt)
-                    ang = math.radians(pert.direction_deg)
-                    data.xfrc_applied[probe.hub_body, :3] = [force * math.cos(ang),
-                                                             force * math.sin(ang), 0.0]
-                else:
-                    for j, dq in lag:
-                        data.qpos[j] += dq
-                if writer is not None:
-                    writer.event(ns(i), "perturb", str(pert))
-            if i == n_pert + n_pulse and pert.kind == "hub":
-                data.xfrc_applied[probe.hub_body, :3] = 0.0
-            mujoco.mj_step(model, data, nstep)
-            i += nstep
-            reason = health(i)
-            if reason:
-                break
-            if i % log_every == 0 or i == n_total:
-                reason = sample(i)
-                bar.update(i * dt)
-        if reason:
-            status = "diverged"
-    except KeyboardInterrupt:
-        status, reason = "interrupted", f"interrupted by the user at t = {ns(i) / 1e9:.4f} s"
-    finally:
-        if writer is not None:
-            if status != "ok":
-                writer.event(ns(i), status, reason)
-            else:
-                writer.event(ns(i), "end", f"{i} steps")
-            writer.close({"status": status, "reason": reason, "end_time_s": repr(ns(i) / 1e9),
-                          "steps": str(i)})
-        wall = time.perf_counter() - wall0
-        bar.close(i * dt)
-    n = len(rec["t"])
-    return SimResult(
-        case=rotor.name, speed_hz=float(speed_hz), dt=dt, integrator=integrator,
-        log_every=log_every, perturb=str(pert), perturb_time_s=t_pert,
-        time=np.array(rec["t"], dtype=np.int64) / 1e9, joint_names=tuple(probe.names),
-        qpos=np.array(rec["qpos"], dtype=float).reshape(n, model.nq),
-        qvel=np.array(rec["qvel"], dtype=float).reshape(n, model.nv),
-        hub=np.array(rec["hub"], dtype=float).reshape(n, 3),
-        tip=np.array(rec["tip"], dtype=float).reshape(n, rotor.n_blades, 3),
-        status=status, reason=reason, steps=i, wall_s=wall,
-        log_path=Path(out) if out is not None else None,
-    )
+    model.opt.timestep = plan.dt
+    model.opt.integrator = plan.mj_integrator
+    probe = Probe(model, rotor)
+    kick = prepare_kick(plan.perturbation, rotor, probe.names, probe.hub_body, plan.n_pert,
+                        plan.dt)
+    log_path = Path(out) if out is not None else None
+    writer = None if log_path is None else _open_log(log_path, rotor, plan, xml, model, probe,
+                                                      chunk_size)
+    run = _Run(model, probe, plan, kick, writer)
+    status, reason, wall = run.execute(_progress(plan, progress))
+    return run.result(rotor, status, reason, wall, log_path)

@@ -33,8 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-__all__ = ["FAMILY_OF_KIND", "KINDS", "ModeLabel", "has_whirl", "label_modes",
-           "nodal_diameter"]
+__all__ = ["FAMILY_OF_KIND", "HUB_KINETIC_MIN", "KINDS", "ModeLabel", "has_whirl",
+           "label_modes", "nodal_diameter", "pair_multiplicity", "symmetry_adapt", "whirl"]
 
 HUB_KINETIC_MIN = 0.5
 KINDS: tuple[str, ...] = ("axial", "torsion", "flap", "lag", "hub")

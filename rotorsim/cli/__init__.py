@@ -1,4 +1,12 @@
-"""Command-line interface: argparse subcommands that only call the API."""
+"""Command-line interface: argparse subcommands that only parse, call the API and print.
+
+The package is the top layer (``docs/architecture.md``): :mod:`rotorsim.cli.args` holds
+the argument types and output writers every subcommand shares,
+:mod:`rotorsim.cli.sim` the time-domain subcommands (``simulate``, ``replay``, ``info``),
+:mod:`rotorsim.cli.validate` the ``validate`` subcommand; the linear analyses' subcommands
+live here. Each command imports its analysis when it runs, so that building the
+parser loads neither matplotlib nor the time-domain stack (mcap).
+"""
 
 from __future__ import annotations
 
@@ -9,14 +17,16 @@ import math
 import os
 import re
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from rotorsim.cases import case_names, load_case
-from rotorsim.cliargs import (
+from rotorsim.cli import sim as sim_commands
+from rotorsim.cli import validate as validate_command
+from rotorsim.cli.args import (
     add_model_options,
     atomic_output,
     count,
@@ -77,7 +87,7 @@ def _modes_result(args: argparse.Namespace, rotor: RotorSpec) -> Any:
 
         return mbs_modes(build_model(rotor), args.speed, n_modes=args.modes,
                          method=args.linearisation)
-    from rotorsim.reference.methods import reference_modes
+    from rotorsim.compare.methods import reference_modes
 
     return reference_modes(rotor, args.speed, method=method, n_modes=args.modes,
                            n_elements=args.elements)
@@ -330,26 +340,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_stability)
 
-    for extra in _EXTRA_COMMANDS:
-        extra(sub)
+    sim_commands.register(sub)
+    validate_command.register(sub)
     return parser
-
-
-def _sim_commands(sub: Any) -> None:
-    from rotorsim.sim.cli import register
-
-    register(sub)
-
-
-def _validate_command(sub: Any) -> None:
-    from rotorsim.validate import register
-
-    register(sub)
-
-
-# Subsystems with their own argument sets register their subcommands here
-# (imported when the parser is built, so `import rotorsim.cli` stays light).
-_EXTRA_COMMANDS: list[Callable[[Any], None]] = [_sim_commands, _validate_command]
 
 
 # A value that starts with '-' and a digit or '.': -1:1:0.5, -1,2, -.5, -1e3, -inf.
@@ -454,7 +447,3 @@ def main(argv: Sequence[str] | None = None) -> int:
         _stdout_to_devnull()
         return 1
     return status
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,4 +1,4 @@
-"""CLI subcommands ``simulate``, ``replay`` and ``info`` (wired in by :mod:`rotorsim.cli`).
+"""CLI subcommands ``simulate``, ``replay`` and ``info`` of :mod:`rotorsim.sim`.
 
 Errors are raised as ``ValueError`` / ``SpecError`` with one clear line;
 ``rotorsim.cli.main`` prints them and exits with status 2.
@@ -13,7 +13,14 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from rotorsim.cliargs import add_model_options, count, number, output_error, rotor_from_args
+from rotorsim.cli.args import (
+    add_model_options,
+    count,
+    number,
+    output_error,
+    rotor_from_args,
+    save_figure,
+)
 
 __all__ = ["register"]
 
@@ -65,7 +72,6 @@ def cmd_replay(args: argparse.Namespace) -> int:
     A window that starts in the spin-up or before the perturbation is
     fitted with a warning. No NaN is ever printed.
     """
-    from rotorsim.cliargs import save_figure
     from rotorsim.sim.replay import replay
 
     res = replay(args.log, window=args.window, bin_s=args.bin)
@@ -177,10 +183,3 @@ def register(sub: Any) -> None:
     p.add_argument("log", metavar="LOG")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.set_defaults(func=cmd_info)
-
-
-if __name__ == "__main__":  # pragma: no cover
-    from rotorsim import cli as _cli
-
-    _cli._EXTRA_COMMANDS.append(register)
-    sys.exit(_cli.main())

@@ -13,7 +13,7 @@ MAC from the last speed on its side. Veerings also get the band of speeds
 over which the coupled share along the branch rises from 10 % to 90 %.
 
 :func:`blade_fan` builds the fan of either method over the same speeds
-(``"fe"``: :func:`rotorsim.reference.methods.fe_as_modes`; ``"mbs"``: the
+(``"fe"``: :func:`rotorsim.reference.beam_fe.fe_modes`; ``"mbs"``: the
 MuJoCo chain through :func:`rotorsim.analysis.sweep.sweep`), and
 :func:`solver` the matching ``solve(speeds)`` for refinement.
 """
@@ -26,9 +26,9 @@ from typing import Any
 
 import numpy as np
 
-from rotorsim.analysis.modal import Modes
 from rotorsim.analysis.track import FanDiagram, mac_matrix, track
 from rotorsim.blas import one_blas_thread
+from rotorsim.common.modes import Modes
 from rotorsim.spec import RotorSpec
 
 __all__ = [
@@ -139,9 +139,9 @@ def solver(rotor: RotorSpec, method: str, *, n_modes: int = 22, n_elements: int 
         FE elements per blade.
     """
     if method == "fe":
-        from rotorsim.reference.methods import fe_as_modes
+        from rotorsim.reference.beam_fe import fe_modes
 
-        return lambda speeds: [fe_as_modes(rotor, s, n_modes=n_modes, n_elements=n_elements)
+        return lambda speeds: [fe_modes(rotor, s, n_modes=n_modes, n_elements=n_elements)
                                for s in speeds]
     if method == "mbs":
         from rotorsim.analysis.solve import mbs_modes

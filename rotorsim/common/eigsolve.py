@@ -25,7 +25,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-import scipy.sparse.linalg
 
 from rotorsim.blas import one_blas_thread
 from rotorsim.errors import EigenError
@@ -114,6 +113,9 @@ def _dense(matrix: np.ndarray, n_dof: int, vectors: bool = True) -> EigenSolutio
 
 
 def _arnoldi(matrix: np.ndarray, n_dof: int, k: int, sigma: float) -> EigenSolution:
+    # Imported here: ``import rotorsim`` leaves the sparse solvers out.
+    import scipy.sparse.linalg
+
     size = matrix.shape[0]
     ncv = min(size - 1, max(2 * k + 1, k + 40))
     v0 = np.ones(size) / np.sqrt(size)  # fixed start vector: reproducible results
@@ -156,6 +158,8 @@ def lowest_modes(matrix: np.ndarray, n_dof: int, n_want: int, *,
     size = matrix.shape[0]
     if size <= DENSE_LIMIT or 2 * n_want + 10 >= size - 2:
         return _dense(matrix, n_dof)
+    import scipy.sparse.linalg  # for ARPACK's exceptions; see _arnoldi
+
     notes: list[str] = []
     k = 2 * n_want + 10
     for attempt, sigma in enumerate(_SHIFTS):

@@ -1,0 +1,72 @@
+"""Every method behind one result type: MBS, FE and analytic modes as :class:`Modes`.
+
+``rotorsim modes CASE --method fe|analytic`` prints the same table and JSON
+as the MuJoCo chain, with labels from the same classifier
+(:mod:`rotorsim.common.labels`), so methods compare with one flag. The
+solvers themselves return :class:`~rotorsim.common.modes.Modes`
+(:func:`rotorsim.reference.beam_fe.fe_modes`,
+:func:`rotorsim.reference.analytic.analytic_as_modes`); this module only
+picks one by name.
+"""
+
+from __future__ import annotations
+
+from rotorsim.common.modes import Modes
+from rotorsim.reference.analytic import analytic_as_modes
+from rotorsim.reference.beam_fe import fe_modes
+from rotorsim.spec import RotorSpec
+
+__all__ = ["REFERENCE_METHODS", "fe_as_modes", "reference_modes"]
+
+#: The reference methods :func:`reference_modes` knows.
+REFERENCE_METHODS: tuple[str, ...] = ("fe", "analytic")
+
+
+def fe_as_modes(rotor: RotorSpec, speed_hz: float, *, n_modes: int = 20,
+                n_elements: int = 32, axial_force: str = "midpoint") -> Modes:
+    """The rotating-beam FE's labelled modes (:func:`~rotorsim.reference.beam_fe.fe_modes`).
+
+    Parameters
+    ----------
+    rotor : RotorSpec
+        The rotor (its blade discretisation is ignored: ``n_elements`` is used).
+    speed_hz : float
+        Rotor speed [Hz].
+    n_modes : int
+        Lowest modes.
+    n_elements : int
+        FE elements per blade.
+    axial_force : str
+        ``"midpoint"`` or ``"exact"`` rule for the centrifugal axial force.
+    """
+    return fe_modes(rotor, speed_hz, n_modes=n_modes, n_elements=n_elements,
+                    axial_force=axial_force)
+
+
+def reference_modes(rotor: RotorSpec, speed_hz: float, *, method: str, n_modes: int = 20,
+                    n_elements: int = 32) -> Modes:
+    """Modes by a reference method: ``"fe"`` or ``"analytic"``.
+
+    Parameters
+    ----------
+    rotor : RotorSpec
+        The rotor.
+    speed_hz : float
+        Rotor speed [Hz].
+    method : str
+        One of :data:`REFERENCE_METHODS`.
+    n_modes : int
+        Lowest modes.
+    n_elements : int
+        FE elements per blade (``"fe"`` only).
+
+    Raises
+    ------
+    ValueError
+        For an unknown method, or a rotor without an analytic model.
+    """
+    if method == "fe":
+        return fe_as_modes(rotor, speed_hz, n_modes=n_modes, n_elements=n_elements)
+    if method == "analytic":
+        return analytic_as_modes(rotor, speed_hz, n_modes=n_modes)
+    raise ValueError(f"unknown method {method!r} (choose mbs, fe or analytic)")
