@@ -32,7 +32,7 @@ def run(rotor, speeds, n_modes: int, workers: int) -> dict:
     t0 = time.perf_counter()
     from rotorsim.analysis.track import track
 
-    track(diagram.case, diagram.speeds_hz, list(diagram.modes), n_branches=n_modes)
+    track(diagram.case, diagram.speeds_hz, list(diagram.modes), n_modes=n_modes)
     t_track = time.perf_counter() - t0
     return {"workers": workers, "wall": wall, "speeds": len(diagram.speeds_hz),
             "equilibrium": eq, "linearise": lin, "eigen": eig, "track": t_track,

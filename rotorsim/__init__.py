@@ -33,6 +33,7 @@ from rotorsim.analysis.resonance import Resonance, find_resonances
 from rotorsim.analysis.stability import Stability, stability
 from rotorsim.analysis.track import Branch, FanDiagram
 from rotorsim.build import build_model, build_spec, to_xml
+from rotorsim.build.rotor import Rotor, as_rotor
 from rotorsim.cases import case_names, load_case
 from rotorsim.examples import princeton_blade, princeton_rotor, princeton_section
 from rotorsim.spec import (
@@ -76,6 +77,8 @@ __all__ = [
     "Modes",
     "RotorSpec",
     "SpecError",
+    "Rotor",
+    "as_rotor",
     "build_model",
     "build_spec",
     "case_names",

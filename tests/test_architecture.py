@@ -368,3 +368,44 @@ def test_module_size(module):
     """No module over :data:`MAX_LINES` lines: split it by responsibility."""
     n = len(modules()[module].read_text().splitlines())
     assert n <= MAX_LINES, f"{modules()[module].relative_to(ROOT)} has {n} lines"
+
+
+#: The layers of docs/architecture.md, bottom first, by module prefix; a module
+#: may import its own layer and the layers listed before it, nothing above.
+LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("description", ("rotorsim.spec", "rotorsim.cases", "rotorsim.errors", "rotorsim.progress",
+                     "rotorsim.blas", "rotorsim.examples")),
+    ("builders", ("rotorsim.build",)),
+    ("common", ("rotorsim.common",)),
+    ("references", ("rotorsim.reference",)),
+    ("analyses", ("rotorsim.analysis", "rotorsim.sim")),
+    ("comparison", ("rotorsim.compare", "rotorsim.validate")),
+    ("plotting", ("rotorsim.plotting",)),
+    ("cli", ("rotorsim.cli",)),
+)
+
+
+def _layer(name: str) -> int | None:
+    for rank, (_, prefixes) in enumerate(LAYERS):
+        if any(name == p or name.startswith(p + ".") for p in prefixes):
+            return rank
+    return None
+
+
+def test_every_module_has_a_layer():
+    missing = [m for m in modules() if m != "rotorsim" and _layer(m) is None]
+    assert not missing, f"modules in no layer of docs/architecture.md: {missing}"
+
+
+def test_no_module_imports_a_layer_above_its_own():
+    # The one exception: a result's .plot*() method importing its plotting function.
+    # References and analyses are side by side: neither may import the other.
+    bad = []
+    for e in edges():
+        src, dst = _layer(e.source), _layer(e.target)
+        if src is None or dst is None or e.plot_method:
+            continue
+        side_by_side = {LAYERS[src][0], LAYERS[dst][0]} == {"references", "analyses"}
+        if dst > src or (side_by_side and src != dst):
+            bad.append(f"{e.source} -> {e.target} ({e.path.name}:{e.line})")
+    assert not bad, "imports above the importing module's layer:\n" + "\n".join(bad)

@@ -52,8 +52,8 @@ def test_labels_cover_every_row_once(blade_modes):
 @pytest.mark.parametrize("speed", [0.0, 6.0])
 def test_transition_and_inverse_paths_agree(blade_model, speed):
     eq = equilibrium(blade_model, speed)
-    f_t = modes(linearise(blade_model, eq, method="transition"), N_MODES).frequencies_hz
-    f_i = modes(linearise(blade_model, eq, method="inverse"), N_MODES).frequencies_hz
+    f_t = modes(linearise(blade_model, eq, linearisation="transition"), N_MODES).frequencies_hz
+    f_i = modes(linearise(blade_model, eq, linearisation="inverse"), N_MODES).frequencies_hz
     np.testing.assert_allclose(f_t, f_i, rtol=1e-4, atol=0.0)
 
 
@@ -61,9 +61,9 @@ def test_transition_and_inverse_paths_agree(blade_model, speed):
 @pytest.mark.parametrize("method", ["transition", "inverse"])
 def test_frequencies_insensitive_to_fd_step(blade_model, speed, method):
     eq = equilibrium(blade_model, speed)
-    ref = modes(linearise(blade_model, eq, method=method, eps=1e-6), N_MODES).frequencies_hz
+    ref = modes(linearise(blade_model, eq, linearisation=method, eps=1e-6), N_MODES).frequencies_hz
     for eps in (1e-5, 1e-7, 1e-8):
-        f = modes(linearise(blade_model, eq, method=method, eps=eps), N_MODES).frequencies_hz
+        f = modes(linearise(blade_model, eq, linearisation=method, eps=eps), N_MODES).frequencies_hz
         np.testing.assert_allclose(f, ref, rtol=1e-5, atol=0.0, err_msg=f"eps={eps}")
 
 

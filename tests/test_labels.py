@@ -82,7 +82,7 @@ def test_branch_of_half_n_has_no_whirl_and_rest_gives_none():
     ]
     diagram = track("synthetic", speeds, [_modes(s, labs, [1.0, 2.0])
                                           for s, labs in zip(speeds, per_speed, strict=True)],
-                    n_branches=2)
+                    n_modes=2)
     half, cyclic = diagram.branches
     assert half.nodal_diameter == 2 and half.whirl is None and half.name == "lag 1 K2"
     assert cyclic.whirls == (None, "regressive", "regressive", "regressive")

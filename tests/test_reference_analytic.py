@@ -321,9 +321,9 @@ def test_coleman_band_edges_match_mujoco(n_blades):
     lo, hi = band.intervals[0]
     undamped = rotorsim.build_model(p.undamped().to_rotor())
     mj_band = unstable_intervals(mujoco_growth(undamped), (0.5 * lo, 0.5 * (lo + hi)),
-                                 n_scan=4, threshold=1e-4, tol=1e-5)
+                                 n_scan=4, threshold=1e-4, tol_hz=1e-5)
     mj_band_hi = unstable_intervals(mujoco_growth(undamped), (0.5 * (lo + hi), 1.2 * hi),
-                                    n_scan=4, threshold=1e-4, tol=1e-5)
+                                    n_scan=4, threshold=1e-4, tol_hz=1e-5)
     assert mj_band.intervals[0][0] == pytest.approx(lo, rel=5e-3, abs=0)
     assert mj_band_hi.intervals[0][1] == pytest.approx(hi, rel=5e-3, abs=0)
     # Damped, dampers rotating (rotorsim): unstable from det K_r = 0 upwards.
@@ -333,7 +333,7 @@ def test_coleman_band_edges_match_mujoco(n_blades):
     assert damped.intervals[0][0] == pytest.approx(n_d, rel=1e-4, abs=0)
     assert damped.intervals[-1][1] == 8.0  # still unstable at the end of the range
     mj_damped = unstable_intervals(mujoco_growth(rotorsim.build_model(p.to_rotor())),
-                                   (0.5 * n_d, 1.5 * n_d), n_scan=4, threshold=1e-5, tol=1e-5)
+                                   (0.5 * n_d, 1.5 * n_d), n_scan=4, threshold=1e-5, tol_hz=1e-5)
     assert mj_damped.intervals[0][0] == pytest.approx(n_d, rel=5e-3, abs=0)
 
 

@@ -175,7 +175,7 @@ def test_failed_speed_is_flagged_and_the_sweep_goes_on(monkeypatch, tmp_path):
 
 def _inverse_rightmost(model, speed: float) -> float:
     """Largest real part from the inverse-dynamics M, C, K (a second linearisation path)."""
-    lin = linearise(model, equilibrium(model, speed), method="inverse")
+    lin = linearise(model, equilibrium(model, speed), linearisation="inverse")
     return float(np.max(scipy.linalg.eigvals(lin.state_matrix()).real))
 
 

@@ -8,15 +8,14 @@ from collections.abc import Sequence
 from rotorsim.analysis.resonance import Resonance, find_resonances
 from rotorsim.analysis.sweep import FailedSpeed, local_solver, sweep
 from rotorsim.analysis.track import FanDiagram, track
-from rotorsim.build import to_xml
+from rotorsim.build.rotor import RotorLike, as_rotor
 from rotorsim.errors import AnalysisError
-from rotorsim.spec import RotorSpec
 
 __all__ = ["fan", "fan_resonances"]
 
 
 def fan(
-    rotor: RotorSpec,
+    rotor: RotorLike,
     speeds_hz: Sequence[float],
     *,
     n_modes: int = 20,
@@ -28,8 +27,8 @@ def fan(
 
     Parameters
     ----------
-    rotor : RotorSpec
-        The rotor.
+    rotor : Rotor or RotorSpec
+        The rotor (workers rebuild the model from its MJCF).
     speeds_hz : sequence of float
         Rotor speeds [Hz].
     n_modes : int
@@ -41,7 +40,8 @@ def fan(
     max_refine : int
         Times the speed step may be halved where tracking is ambiguous.
     """
-    xml = to_xml(rotor)
+    rotor = as_rotor(rotor)
+    xml = rotor.xml
     solved = n_modes + max(4, n_modes // 4)
     results = sweep(xml, speeds_hz, n_modes=solved, workers=workers, progress=progress)
     failed = [r for r in results if isinstance(r, FailedSpeed)]
@@ -52,22 +52,22 @@ def fan(
                             f"{failed[0].speed_hz:g} Hz: {failed[0].error}")
     solve = local_solver(xml, solved)
     diagram = track(rotor.name, [s for s, _ in good], [r for _, r in good],
-                    n_branches=n_modes, solve=solve, max_refine=max_refine)
+                    n_modes=n_modes, solve=solve, max_refine=max_refine)
     return dataclasses.replace(diagram, failed=tuple(failed))
 
 
-def fan_resonances(rotor: RotorSpec, diagram: FanDiagram, *, tol_hz: float = 1e-3
+def fan_resonances(rotor: RotorLike, diagram: FanDiagram, *, tol_hz: float = 1e-3
                    ) -> tuple[Resonance, ...]:
     """Gyroscopic resonances along a rotor's fan, refined by extra solves.
 
     Parameters
     ----------
-    rotor : RotorSpec
+    rotor : Rotor or RotorSpec
         The rotor the diagram was computed for.
     diagram : FanDiagram
         Its fan diagram (from :func:`fan`).
     tol_hz : float
         Refinement tolerance on the resonance speeds [Hz].
     """
-    solve = local_solver(to_xml(rotor), len(diagram.modes[0]))
+    solve = local_solver(as_rotor(rotor).xml, len(diagram.modes[0]))
     return find_resonances(diagram, solve=solve, tol_hz=tol_hz)

@@ -47,7 +47,7 @@ class LinearSystem:
         Rotor speed [Hz].
     dof_names : tuple of str
         Names of the retained joints (all but ``drive``), in DOF order.
-    method : str
+    linearisation : str
         ``"transition"`` or ``"inverse"``.
     dt : float
         Time step [s] of the differentiated Euler step (transition only, else 0).
@@ -68,7 +68,7 @@ class LinearSystem:
 
     speed_hz: float
     dof_names: tuple[str, ...]
-    method: str
+    linearisation: str
     dt: float
     eps: float
     transition: np.ndarray | None
@@ -123,7 +123,7 @@ def linearise(
     model: mujoco.MjModel,
     eq: Equilibrium,
     *,
-    method: str = "transition",
+    linearisation: str = "transition",
     eps: float = FD_EPS,
     dt: float = LINEARISE_DT,
     centered: bool = True,
@@ -136,7 +136,7 @@ def linearise(
         The model the equilibrium belongs to.
     eq : Equilibrium
         The spun-up equilibrium.
-    method : str
+    linearisation : str
         ``"transition"`` (``mjd_transitionFD``) or ``"inverse"`` (``mjd_inverseFD``).
     eps : float
         Finite-difference step [m or rad].
@@ -154,8 +154,9 @@ def linearise(
     -------
     LinearSystem
     """
-    if method not in ("transition", "inverse"):
-        raise ValueError(f"method must be 'transition' or 'inverse', got {method!r}")
+    if linearisation not in ("transition", "inverse"):
+        raise ValueError(f"linearisation must be 'transition' or 'inverse', "
+                         f"got {linearisation!r}")
     if not (eps > 0):
         raise ValueError(f"eps must be positive, got {eps!r}")
     nv = model.nv
@@ -165,7 +166,7 @@ def linearise(
     names = _dof_names(model, keep)
     common = dict(speed_hz=eq.speed_hz, dof_names=names, eps=eps,
                   spring_stiffness=springs, fingerprint=eq.fingerprint)
-    if method == "inverse":
+    if linearisation == "inverse":
         data = state_data(model, eq)
         data.qacc[:] = 0.0
         dfdq, dfdv = np.zeros((nv, nv)), np.zeros((nv, nv))
@@ -176,7 +177,7 @@ def linearise(
         mujoco.mj_fullM(model, data, full)
         sub = np.ix_(keep, keep)
         # mjd_inverseFD returns transposed Jacobians (column = output).
-        return LinearSystem(method="inverse", dt=0.0, transition=None,
+        return LinearSystem(linearisation="inverse", dt=0.0, transition=None,
                             mass=full[sub].copy(), damping=dfdv.T[sub].copy(),
                             stiffness=dfdq.T[sub].copy(), **common)
 
@@ -197,6 +198,6 @@ def linearise(
     finally:
         model.opt.timestep, model.opt.integrator, model.opt.disableflags = saved
     rows = np.concatenate([keep, nv + keep])
-    return LinearSystem(method="transition", dt=dt, transition=a[np.ix_(rows, rows)].copy(),
+    return LinearSystem(linearisation="transition", dt=dt, transition=a[np.ix_(rows, rows)].copy(),
                         mass=full[np.ix_(keep, keep)].copy(), damping=None, stiffness=None,
                         **common)

@@ -27,14 +27,14 @@ from rotorsim.common.modes import Modes
 
 __all__ = [
     "Modes",
-    "blade_layout_of",
+    "blade_dof_index",
     "eigen",
     "label_eigenpairs",
     "modes",
 ]
 
 
-def blade_layout_of(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[str]]:
+def blade_dof_index(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[str]]:
     """Blade count, index array (n_blades, n_blade_dofs) into the DOFs, and DOF kinds.
 
     Every blade has the same DOF layout (same builder), ordered by segment
@@ -54,21 +54,21 @@ def blade_layout_of(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[s
     return len(blades), index, kinds
 
 
-def eigen(lin: LinearSystem, n_want: int, how: str = "exact") -> EigenSolution:
+def eigen(lin: LinearSystem, n_want: int, eigen_method: str = "exact") -> EigenSolution:
     """Continuous eigenvalues [1/s] and position parts of the eigenvectors.
 
     Holds at least the ``n_want`` lowest oscillatory modes (see
     :func:`rotorsim.common.eigsolve.lowest_modes` for how the solver is
     chosen and what it falls back to).
 
-    ``how="exact"``: eigenvalues of :meth:`LinearSystem.state_matrix` (for
-    the transition path, the Euler step undone exactly). ``how="log"``:
+    ``eigen_method="exact"``: eigenvalues of :meth:`LinearSystem.state_matrix` (for
+    the transition path, the Euler step undone exactly). ``eigen_method="log"``:
     log(z)/dt of the discrete transition eigenvalues z, which carries the
     integrator's own error (frequency ~ (omega dt)^2/24; growth rates of
     gyroscopically coupled modes ~ dt, e.g. +0.029 1/s on the Princeton
     blade's elongation mode at 6 Hz with dt = 1e-5 s).
     """
-    if how == "log":
+    if eigen_method == "log":
         if lin.transition is None:
             raise ValueError("eigen='log' needs the transition path")
         # (T - I)/dt has T's eigenvectors and eigenvalues (z - 1)/dt near the
@@ -77,8 +77,8 @@ def eigen(lin: LinearSystem, n_want: int, how: str = "exact") -> EigenSolution:
         sol = lowest_modes((lin.transition - np.eye(size)) / lin.dt, lin.n_dof, n_want)
         z = 1.0 + lin.dt * sol.eigenvalues.astype(complex)
         return dataclasses.replace(sol, eigenvalues=np.log(z) / lin.dt)
-    if how != "exact":
-        raise ValueError(f"eigen must be 'exact' or 'log', got {how!r}")
+    if eigen_method != "exact":
+        raise ValueError(f"eigen_method must be 'exact' or 'log', got {eigen_method!r}")
     state = lin.state_matrix()
     conservative = None
     if 2 * lin.n_dof <= DENSE_LIMIT:
@@ -111,7 +111,7 @@ def label_eigenpairs(lin: LinearSystem, lam: np.ndarray, vec: np.ndarray
     if len(lam) == 0:
         return vec.reshape(0, lin.n_dof), ()
     k = lin.spring_stiffness
-    n_blades, index, _ = blade_layout_of(lin.dof_names)
+    n_blades, index, _ = blade_dof_index(lin.dof_names)
     if n_blades > 1:
         vec = symmetry_adapt(lam, vec, index, k)
     kinds = np.array(["hub" if n.startswith("hub/") else parse_dof(n).kind for n in lin.dof_names])
@@ -185,10 +185,10 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact") -> 
     shapes, labels = label_eigenpairs(lin, lam[io], vec[:, io].T)
     lam_r = lam[ir].real + 0j
     shapes_r, labels_r = label_eigenpairs(lin, lam_r, vec[:, ir].T)
-    n_blades, _, _ = blade_layout_of(lin.dof_names)
+    n_blades, _, _ = blade_dof_index(lin.dof_names)
     return Modes(
         speed_hz=lin.speed_hz,
-        method=lin.method if eigen_method == "exact" else f"{lin.method}-log",
+        method=lin.linearisation if eigen_method == "exact" else f"{lin.linearisation}-log",
         eigenvalues=lam[io],
         dof_names=lin.dof_names,
         shapes=shapes,

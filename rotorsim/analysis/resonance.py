@@ -23,13 +23,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from rotorsim.analysis.track import FanDiagram, mac_matrix
+from rotorsim.common.labels import FAMILY_OF_KIND, KIND_OF_FAMILY
 from rotorsim.common.modes import Modes
 from rotorsim.common.search import golden_max
 
 __all__ = ["Resonance", "find_resonances"]
 
-_KIND_OF_FAMILY = {"flap": "flap", "lag": "lag", "torsion": "torsion", "elongation": "axial"}
-_FAMILY_OF_KIND = {v: k for k, v in _KIND_OF_FAMILY.items()}
 
 
 @dataclass(frozen=True)
@@ -131,8 +130,8 @@ def find_resonances(
     speeds = fan.speeds_hz
     found: list[Resonance] = []
     for b, br in enumerate(fan.branches):
-        own = _KIND_OF_FAMILY.get(br.family)
-        if own is None:
+        own = KIND_OF_FAMILY.get(br.family)
+        if own is None or own == "hub":  # blade resonances only
             continue
         shares = fan.shares(b)
         for kind in ("flap", "lag", "torsion", "axial"):
@@ -162,7 +161,7 @@ def _make(fan: FanDiagram, b: int, speed: float, kind: str, share: float,
           coupled: str) -> Resonance:
     br = fan.branches[b]
     f = float(np.interp(speed, fan.speeds_hz, br.frequency_hz))
-    fam = _FAMILY_OF_KIND[coupled]
+    fam = FAMILY_OF_KIND[coupled]
     partners = [p for p in fan.branches if p.family == fam]
     partner = min(partners, key=lambda p: abs(np.interp(speed, fan.speeds_hz, p.frequency_hz) - f),
                   default=None)

@@ -327,7 +327,7 @@ def spanwise_shapes(rotor: RotorSpec, modes: Modes, i: int, *, hub: bool = True)
     i = check_index(modes, i)
     if modes.n_blades != rotor.n_blades:
         raise ValueError(f"modes have {modes.n_blades} blades, the rotor {rotor.n_blades}")
-    if modes.fe_shapes is not None or modes.method.startswith("fe"):
+    if modes.fe_shapes is not None or modes.node_x is not None:
         if modes.fe_shapes is None or modes.node_x is None:
             raise ValueError(f"modes of method {modes.method!r} lack fe_shapes / node_x")
         fe = modes.fe_shapes

@@ -7,17 +7,18 @@ import mujoco
 from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import FD_EPS, LINEARISE_DT, linearise
 from rotorsim.analysis.modal import modes
+from rotorsim.build.rotor import RotorLike, model_of
 from rotorsim.common.modes import Modes
 
 __all__ = ["mbs_modes"]
 
 
 def mbs_modes(
-    model: mujoco.MjModel,
+    model: RotorLike | mujoco.MjModel,
     speed_hz: float,
     *,
     n_modes: int = 20,
-    method: str = "transition",
+    linearisation: str = "transition",
     eps: float = FD_EPS,
     dt: float = LINEARISE_DT,
     eigen_method: str = "exact",
@@ -26,13 +27,14 @@ def mbs_modes(
 
     Parameters
     ----------
-    model : mujoco.MjModel
-        Rotor model from :func:`rotorsim.build.build_model`.
+    model : Rotor, RotorSpec or mujoco.MjModel
+        The rotor (see :mod:`rotorsim.build.rotor`), or its model from
+        :func:`rotorsim.build.build_model`.
     speed_hz : float
         Rotor speed n [Hz].
     n_modes : int
         Number of lowest modes returned.
-    method : str
+    linearisation : str
         ``"transition"`` or ``"inverse"`` (see :func:`rotorsim.analysis.linearise`).
     eps : float
         Finite-difference step [m or rad].
@@ -41,6 +43,7 @@ def mbs_modes(
     eigen_method : str
         ``"exact"`` or ``"log"`` (see :func:`rotorsim.analysis.modal.eigen`).
     """
+    model = model_of(model)
     eq = equilibrium(model, speed_hz)
-    return modes(linearise(model, eq, method=method, eps=eps, dt=dt), n_modes=n_modes,
+    return modes(linearise(model, eq, linearisation=linearisation, eps=eps, dt=dt), n_modes=n_modes,
                  eigen_method=eigen_method)

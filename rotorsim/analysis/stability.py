@@ -21,10 +21,12 @@ from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import LinearSystem, linearise
 from rotorsim.analysis.modal import modes
 from rotorsim.blas import one_blas_thread
+from rotorsim.build.rotor import Rotor, RotorLike, model_of, spec_of
 from rotorsim.common.eigsolve import GROWTH_THRESHOLD, rightmost
 from rotorsim.common.modes import Modes, describe_label
-from rotorsim.common.search import golden_max
+from rotorsim.common.search import bisect_change, flagged_runs, golden_max
 from rotorsim.errors import AnalysisError
+from rotorsim.spec import RotorSpec
 
 __all__ = ["GROWTH_THRESHOLD", "Band", "Stability", "least_stable", "max_growth", "stability"]
 
@@ -174,10 +176,10 @@ def _mode_name(lin: LinearSystem, n_modes: int) -> tuple[str, float]:
 
 
 def stability(
-    model: mujoco.MjModel,
+    model: RotorLike | mujoco.MjModel,
     range_hz: tuple[float, float],
     *,
-    case: str = "rotor",
+    case: str | None = None,
     step_hz: float = 0.1,
     tol_hz: float = 1e-3,
     n_modes: int = 20,
@@ -188,12 +190,12 @@ def stability(
 
     Parameters
     ----------
-    model : mujoco.MjModel
-        The rotor model.
+    model : Rotor, RotorSpec or mujoco.MjModel
+        The rotor (see :mod:`rotorsim.build.rotor`) or its compiled model.
     range_hz : (float, float)
         Speed range [Hz] to search, 0 <= A < B.
-    case : str
-        Case name for the result.
+    case : str, optional
+        Case name for the result (default: the spec's name, or "rotor").
     step_hz : float
         Coarse scan step [Hz]; bands narrower than this can be missed.
     tol_hz : float
@@ -206,6 +208,9 @@ def stability(
     progress : callable, optional
         ``progress(done, total)`` after each coarse-scan speed.
     """
+    if case is None:
+        case = spec_of(model).name if isinstance(model, (Rotor, RotorSpec)) else "rotor"
+    model = model_of(model)
     a, b = (float(x) for x in range_hz)
     if not (math.isfinite(a) and math.isfinite(b)) or a < 0 or b <= a:
         raise ValueError(f"speed range must satisfy 0 <= start < stop, got {a}:{b}")
@@ -239,47 +244,32 @@ def stability(
             if progress:
                 progress(i + 1, n)
 
-        def unstable_at(x: float, lo: float, hi: float) -> bool | None:
+        def unstable(x: float) -> bool | None:
+            g = growth(x)
+            return None if g is None else g > threshold
+
+        def edge(lo: float, hi: float, rising: bool) -> float:
             # A speed that fails (e.g. the equilibrium at a critical speed) is
             # nudged inside the bracket before the edge is given up as unsure.
-            for y in (x, x + 0.25 * (hi - lo), x - 0.25 * (hi - lo)):
-                g = growth(y)
-                if g is not None:
-                    return g > threshold
-            return None
-
-        def bisect(lo: float, hi: float, rising: bool) -> float:
-            while hi - lo > tol_hz:
-                mid = 0.5 * (lo + hi)
-                u = unstable_at(mid, lo, hi)
-                if u is None:
-                    warnings.append(f"band edge between {lo:.4f} and {hi:.4f} Hz not resolved "
-                                    "further: the analysis failed there")
-                    break
-                if u == rising:
-                    hi = mid
-                else:
-                    lo = mid
+            lo, hi, resolved = bisect_change(unstable, lo, hi, tol_hz, at_lo=not rising,
+                                             nudges=(0.0, 0.25, -0.25))
+            if not resolved:
+                warnings.append(f"band edge between {lo:.4f} and {hi:.4f} Hz not resolved "
+                                "further: the analysis failed there")
             return round(float(0.5 * (lo + hi)), 6)
 
-        ok = np.nonzero(np.isfinite(values))[0]
+        flags = [None if not np.isfinite(v) else bool(v > threshold) for v in values]
         bands = []
-        start: tuple[float, bool] | None = None
-        for j, i in enumerate(ok):
-            u = values[i] > threshold
-            prev = ok[j - 1] if j else None
-            if u and start is None:
-                if prev is None:
-                    start = (float(scan[i]), True) if i == 0 else (
-                        bisect(a, float(scan[i]), True), False)
-                else:
-                    start = (bisect(float(scan[prev]), float(scan[i]), True), False)
-            elif not u and start is not None:
-                end = bisect(float(scan[prev]), float(scan[i]), False)
-                bands.append((start, end))
-                start = None
-        if start is not None:
-            bands.append((start, None))
+        for before, first, last, after in flagged_runs(flags):
+            if before is None:
+                # From the range start, or after speeds that failed (taken as stable).
+                start = (float(scan[0]), True) if first == 0 else (
+                    edge(a, float(scan[first]), True), False)
+            else:
+                start = (edge(float(scan[before]), float(scan[first]), True), False)
+            end = None if after is None else edge(float(scan[last]), float(scan[after]), False)
+            bands.append((start, end))
+        ok = np.nonzero(np.isfinite(values))[0]
 
         result = []
         for (onset, open_start), end in bands:

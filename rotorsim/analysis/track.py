@@ -310,7 +310,7 @@ def track(
     speeds_hz: Sequence[float],
     results: Sequence[Modes],
     *,
-    n_branches: int | None = None,
+    n_modes: int | None = None,
     solve: Callable[[list[float]], list[Modes]] | None = None,
     mac_min: float = 0.8,
     margin: float = 0.1,
@@ -325,8 +325,8 @@ def track(
     speeds_hz : sequence of float
         Ascending rotor speeds [Hz].
     results : sequence of Modes
-        Modes at each speed (compute a few more than ``n_branches``).
-    n_branches : int, optional
+        Modes at each speed (compute a few more than ``n_modes``).
+    n_modes : int, optional
         Branches to follow, the lowest at the first speed (default: all
         modes of the first speed, minus a margin of 20 %).
     solve : callable, optional
@@ -340,14 +340,14 @@ def track(
     pts = sorted(zip((float(s) for s in speeds_hz), results, strict=True), key=lambda p: p[0])
     if not pts:
         raise ValueError("track needs at least one speed")
-    if n_branches is None:
-        n_branches = max(1, int(math.floor(len(pts[0][1]) * 0.8)))
+    if n_modes is None:
+        n_modes = max(1, int(math.floor(len(pts[0][1]) * 0.8)))
     # Branch state: each branch's current shape and eigenvalue.
     first = pts[0][1]
-    vec = first.shapes[:n_branches].copy()
-    lam = first.eigenvalues[:n_branches].copy()
-    columns = [np.arange(n_branches)]
-    flags = [np.zeros(n_branches, dtype=bool)]
+    vec = first.shapes[:n_modes].copy()
+    lam = first.eigenvalues[:n_modes].copy()
+    columns = [np.arange(n_modes)]
+    flags = [np.zeros(n_modes, dtype=bool)]
     depth = {0: 0}
     budget = len(pts)  # refinements allowed in all: at most doubles the work
     i = 0
@@ -357,7 +357,7 @@ def track(
             # Degenerate clusters of the first speed (1K pairs at rest) take
             # their basis from the next speed.
             target_m, amb_m = _assign(first, nxt, mac_min, margin)
-            target, amb = target_m[:n_branches], amb_m[:n_branches]
+            target, amb = target_m[:n_modes], amb_m[:n_modes]
             new = nxt.shapes[np.maximum(target, 0)].copy()
         else:
             target, amb, new = _assign_vectors(vec, lam, nxt, mac_min, margin)
@@ -389,7 +389,7 @@ def track(
     amb_flags = np.array(flags).T
     n_blades = pts[0][1].n_blades
     branches = []
-    for b in range(n_branches):
+    for b in range(n_modes):
         labs = [pts[s][1].labels[idx[b, s]] for s in range(n_s)]
         lam = np.array([pts[s][1].eigenvalues[idx[b, s]] for s in range(n_s)])
         # At rest the degenerate pairs' travelling basis is arbitrary (see

@@ -11,7 +11,6 @@ the model once, so a script analysing one rotor many ways compiles it once.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Union
 
 import mujoco
 
@@ -52,7 +51,7 @@ class Rotor:
 
 
 #: What the entry points accept.
-RotorLike = Union[Rotor, RotorSpec]
+RotorLike = Rotor | RotorSpec
 
 
 def as_rotor(rotor: RotorLike) -> Rotor:

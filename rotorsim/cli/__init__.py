@@ -34,6 +34,7 @@ from rotorsim.cli.args import (
     rotor_from_args,
     save_figure,
 )
+from rotorsim.common.eigsolve import GROWTH_THRESHOLD
 from rotorsim.errors import AnalysisError
 from rotorsim.spec import RotorSpec, SpecError
 
@@ -86,7 +87,7 @@ def _modes_result(args: argparse.Namespace, rotor: RotorSpec) -> Any:
         from rotorsim.build import build_model
 
         return mbs_modes(build_model(rotor), args.speed, n_modes=args.modes,
-                         method=args.linearisation)
+                         linearisation=args.linearisation)
     from rotorsim.compare.methods import reference_modes
 
     return reference_modes(rotor, args.speed, method=method, n_modes=args.modes,
@@ -216,7 +217,7 @@ def cmd_fan(args: argparse.Namespace) -> int:
           f"{n_amb} with ambiguous steps")
     for b in result.branches:
         g = float(b.growth_rate_per_s.max())
-        flag = "  UNSTABLE" if g > 1e-4 else ""
+        flag = "  UNSTABLE" if g > GROWTH_THRESHOLD else ""
         amb = f"  ambiguous at {int(b.ambiguous.sum())} speed(s)" if b.ambiguous.any() else ""
         print(f"  {b.name:<30} {b.frequency_hz[0]:9.4f} -> {b.frequency_hz[-1]:9.4f} Hz"
               f"  max growth {g:+.3e} 1/s{flag}{amb}")

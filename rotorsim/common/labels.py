@@ -33,13 +33,15 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-__all__ = ["FAMILY_OF_KIND", "HUB_KINETIC_MIN", "KINDS", "ModeLabel", "has_whirl",
+__all__ = ["FAMILY_OF_KIND", "HUB_KINETIC_MIN", "KINDS", "KIND_OF_FAMILY", "ModeLabel", "has_whirl",
            "label_modes", "nodal_diameter", "pair_multiplicity", "symmetry_adapt", "whirl"]
 
 HUB_KINETIC_MIN = 0.5
 KINDS: tuple[str, ...] = ("axial", "torsion", "flap", "lag", "hub")
 FAMILY_OF_KIND = {"axial": "elongation", "torsion": "torsion", "flap": "flap", "lag": "lag",
                   "hub": "hub"}
+#: The DOF kind each family is named after (the inverse of FAMILY_OF_KIND).
+KIND_OF_FAMILY = {family: kind for kind, family in FAMILY_OF_KIND.items()}
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ picks one by name.
 
 from __future__ import annotations
 
+from rotorsim.build.rotor import RotorLike, spec_of
 from rotorsim.common.modes import Modes
 from rotorsim.reference.analytic import analytic_as_modes
 from rotorsim.reference.beam_fe import fe_modes
@@ -43,14 +44,14 @@ def fe_as_modes(rotor: RotorSpec, speed_hz: float, *, n_modes: int = 20,
                     axial_force=axial_force)
 
 
-def reference_modes(rotor: RotorSpec, speed_hz: float, *, method: str, n_modes: int = 20,
+def reference_modes(rotor: RotorLike, speed_hz: float, *, method: str, n_modes: int = 20,
                     n_elements: int = 32) -> Modes:
     """Modes by a reference method: ``"fe"`` or ``"analytic"``.
 
     Parameters
     ----------
-    rotor : RotorSpec
-        The rotor.
+    rotor : Rotor or RotorSpec
+        The rotor (the references read its description only).
     speed_hz : float
         Rotor speed [Hz].
     method : str
@@ -65,6 +66,7 @@ def reference_modes(rotor: RotorSpec, speed_hz: float, *, method: str, n_modes: 
     ValueError
         For an unknown method, or a rotor without an analytic model.
     """
+    rotor = spec_of(rotor)
     if method == "fe":
         return fe_as_modes(rotor, speed_hz, n_modes=n_modes, n_elements=n_elements)
     if method == "analytic":

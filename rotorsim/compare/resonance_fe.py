@@ -28,6 +28,7 @@ import numpy as np
 
 from rotorsim.analysis.track import FanDiagram, mac_matrix, track
 from rotorsim.blas import one_blas_thread
+from rotorsim.common.labels import KIND_OF_FAMILY
 from rotorsim.common.modes import Modes
 from rotorsim.spec import RotorSpec
 
@@ -45,7 +46,6 @@ __all__ = [
 ]
 
 Solve = Callable[[list[float]], list[Modes]]
-_KIND = {"flap": "flap", "lag": "lag", "torsion": "torsion", "elongation": "axial"}
 _COUPLED = (frozenset({"flap", "torsion"}), frozenset({"lag", "elongation"}))
 #: Allowed |MBS - FE| of a resonance speed [Hz]: the 32-body chain's frequency
 #: errors (up to 0.2 % on the 5th lag at 6 Hz) shift where branches meet.
@@ -153,7 +153,7 @@ def solver(rotor: RotorSpec, method: str, *, n_modes: int = 22, n_elements: int 
 
 
 def blade_fan(rotor: RotorSpec, speeds_hz: Sequence[float], *, method: str = "fe",
-              n_branches: int = 17, n_modes: int = 22, workers: int | None = None,
+              n_modes: int = 17, n_solved: int = 22, workers: int | None = None,
               solve: Solve | None = None) -> FanDiagram:
     """Fan diagram of ``rotor`` by the FE or the MuJoCo chain, tracked by MAC.
 
@@ -165,27 +165,31 @@ def blade_fan(rotor: RotorSpec, speeds_hz: Sequence[float], *, method: str = "fe
         Ascending rotor speeds [Hz].
     method : str
         ``"fe"`` or ``"mbs"``.
-    n_branches : int
-        Branches tracked (the lowest at the first speed).
     n_modes : int
-        Modes solved per speed (a margin above ``n_branches``).
+        Branches tracked (the lowest at the first speed), as in :func:`rotorsim.fan`.
+    n_solved : int
+        Modes solved per speed (a margin above ``n_modes``).
     workers : int, optional
         Processes for the MBS sweep (default: the cores available).
     solve : callable, optional
         Refinement solver (default :func:`solver` of ``method``).
     """
     speeds = [float(s) for s in speeds_hz]
-    solve = solve or solver(rotor, method, n_modes=n_modes)
+    solve = solve or solver(rotor, method, n_modes=n_solved)
     # One BLAS thread: many small eigen-solves, several times faster on a loaded machine.
     with one_blas_thread():
         if method == "mbs":
-            from rotorsim.analysis.sweep import sweep
+            from rotorsim.analysis.sweep import FailedSpeed, sweep
             from rotorsim.build import to_xml
 
-            results = sweep(to_xml(rotor), speeds, n_modes=n_modes, workers=workers)
+            results = sweep(to_xml(rotor), speeds, n_modes=n_solved, workers=workers)
+            # A speed that failed is left out of the tracking, not tracked as a mode set.
+            kept = [(s, r) for s, r in zip(speeds, results, strict=True)
+                    if not isinstance(r, FailedSpeed)]
+            speeds, results = [s for s, _ in kept], [r for _, r in kept]
         else:
             results = solve(speeds)
-        return track(f"{rotor.name} ({method})", speeds, results, n_branches=n_branches,
+        return track(f"{rotor.name} ({method})", speeds, results, n_modes=n_modes,
                      solve=solve)
 
 
@@ -209,7 +213,7 @@ def _bisect_order(fan: FanDiagram, a: int, b: int, s: int, solve: Solve,
     ref = fan.modes[s]
     ia, ib = int(fan.branches[a].indices[s]), int(fan.branches[b].indices[s])
     above = ref.frequencies_hz[ia] > ref.frequencies_hz[ib]
-    kind_b = _KIND[fan.branches[b].family]
+    kind_b = KIND_OF_FAMILY[fan.branches[b].family]
     share = float(ref.labels[ia].shares[kind_b])
     while hi - lo > tol_hz:
         mid = 0.5 * (lo + hi)
@@ -291,7 +295,7 @@ def _locate(fan: FanDiagram, solve: Solve | None, min_share: float, tol_hz: floa
                        for o in out):
                     continue
                 if solve is None:
-                    x, share = x0, float(max(fan.shares(a)[_KIND[bb.family]][s:s + 2]))
+                    x, share = x0, float(max(fan.shares(a)[KIND_OF_FAMILY[bb.family]][s:s + 2]))
                 else:
                     x, share = _bisect_order(fan, a, b, s, solve, tol_hz)
                 f = float(np.interp(x, fan.speeds_hz, ba.frequency_hz))

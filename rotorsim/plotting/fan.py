@@ -7,11 +7,12 @@ from typing import Any
 
 import numpy as np
 
+from rotorsim.common.eigsolve import GROWTH_THRESHOLD
 from rotorsim.plotting.modes import FAMILY_COLOURS, axes, family_colour
 
 __all__ = ["UNSTABLE_GROWTH", "ambiguous_stretches", "branch_style", "plot_fan", "plot_shares"]
 
-UNSTABLE_GROWTH = 1e-4  # 1/s, above the FD noise of neutral modes
+UNSTABLE_GROWTH = GROWTH_THRESHOLD  # 1/s: what the analyses count as unstable
 
 _PER_REV = {"color": "0.75", "lw": 0.8, "ls": "--"}
 _UNSTABLE = {"color": "red", "lw": 3.0, "alpha": 0.45, "marker": "o", "ms": 3}

@@ -76,6 +76,7 @@ import scipy.optimize
 
 from rotorsim.build.physics import hub_stiffness
 from rotorsim.common.modes import Modes
+from rotorsim.common.search import bisect_change, flagged_runs
 from rotorsim.reference.double_pendulum import modes_from_matrices
 from rotorsim.spec import BeamSection, BladeSpec, HubSpec, RotorSpec
 
@@ -355,72 +356,64 @@ class SpeedBand:
         return tuple(v for iv in self.intervals for v in iv)
 
 
-def _bisect(fun: Callable[[float], bool], lo: float, hi: float, tol: float) -> float:
-    """Speed where ``fun`` (a bool, True = unstable) changes between lo and hi."""
-    f_lo = fun(lo)
-    while hi - lo > tol:
-        mid = 0.5 * (lo + hi)
-        if fun(mid) == f_lo:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
-
-
-def unstable_intervals(growth: Callable[[float], float], speed_range: tuple[float, float],
+def unstable_intervals(growth: Callable[[float], float], range_hz: tuple[float, float],
                        *, n_scan: int = 200,
-                       threshold: float = 1e-6, tol: float = 1e-9) -> SpeedBand:
+                       threshold: float = 1e-6, tol_hz: float = 1e-9) -> SpeedBand:
     """Intervals where ``growth(speed_hz) > threshold``, scanned then bisected.
 
     Parameters
     ----------
     growth : callable
         Largest growth rate [1/s] at a rotor speed [Hz] (analytic or MuJoCo).
-    speed_range : tuple of float
+    range_hz : tuple of float
         (lo, hi) [Hz] scanned on ``n_scan`` equal steps.
     threshold : float
         Growth rate [1/s] above which a speed counts as unstable (above the
         noise of finite-difference linearisations).
-    tol : float
+    tol_hz : float
         Bisection tolerance [Hz].
     """
-    speeds = np.linspace(speed_range[0], speed_range[1], n_scan + 1)
+    speeds = np.linspace(range_hz[0], range_hz[1], n_scan + 1)
 
     def unstable(n: float) -> bool:
         return bool(growth(n) > threshold)
 
-    flags = [unstable(float(n)) for n in speeds]
-    edges = [_bisect(unstable, float(speeds[i]), float(speeds[i + 1]), tol)
-             for i in range(n_scan) if flags[i] != flags[i + 1]]
-    if flags[0]:
-        edges.insert(0, float(speeds[0]))
-    if flags[-1]:
-        edges.append(float(speeds[-1]))
-    return SpeedBand(intervals=tuple(zip(edges[::2], edges[1::2], strict=True)))
+    def edge(i: int, j: int, at_lo: bool) -> float:
+        lo, hi, _ = bisect_change(unstable, float(speeds[i]), float(speeds[j]), tol_hz,
+                                  at_lo=at_lo)
+        return 0.5 * (lo + hi)
+
+    flags: list[bool | None] = [unstable(float(n)) for n in speeds]
+    intervals = []
+    for before, first, last, after in flagged_runs(flags):
+        start = float(speeds[0]) if before is None else edge(before, first, False)
+        end = float(speeds[-1]) if after is None else edge(last, after, True)
+        intervals.append((start, end))
+    return SpeedBand(intervals=tuple(intervals))
 
 
-def coalescence_band(params: ColemanParams, speed_range: tuple[float, float] = (0.0, 10.0),
+def coalescence_band(params: ColemanParams, range_hz: tuple[float, float] = (0.0, 10.0),
                      *, n_scan: int = 200, threshold: float = 1e-6,
-                     tol: float = 1e-9) -> SpeedBand:
+                     tol_hz: float = 1e-9) -> SpeedBand:
     """Undamped coalescence band(s) [Hz]: dampers removed, bisection on the growth rate.
 
     Keywords as :func:`unstable_intervals`.
     """
     und = params.undamped()
-    return unstable_intervals(lambda n: max_growth_rate(und, n), speed_range, n_scan=n_scan,
-                              threshold=threshold, tol=tol)
+    return unstable_intervals(lambda n: max_growth_rate(und, n), range_hz, n_scan=n_scan,
+                              threshold=threshold, tol_hz=tol_hz)
 
 
 def stability_boundaries(params: ColemanParams,
-                         speed_range: tuple[float, float] = (0.0, 10.0),
+                         range_hz: tuple[float, float] = (0.0, 10.0),
                          *, n_scan: int = 200, threshold: float = 1e-6,
-                         tol: float = 1e-9) -> SpeedBand:
+                         tol_hz: float = 1e-9) -> SpeedBand:
     """Unstable speed intervals [Hz] of the damped rotor (bisection on the growth rate).
 
     Keywords as :func:`unstable_intervals`.
     """
-    return unstable_intervals(lambda n: max_growth_rate(params, n), speed_range,
-                              n_scan=n_scan, threshold=threshold, tol=tol)
+    return unstable_intervals(lambda n: max_growth_rate(params, n), range_hz,
+                              n_scan=n_scan, threshold=threshold, tol_hz=tol_hz)
 
 
 def _quartic(params: ColemanParams, speed_hz: float) -> np.ndarray:
@@ -447,7 +440,7 @@ def _discriminant(coef: np.ndarray) -> float:
 
 
 def coalescence_band_discriminant(params: ColemanParams,
-                                  speed_range: tuple[float, float] = (0.0, 10.0),
+                                  range_hz: tuple[float, float] = (0.0, 10.0),
                                   n_scan: int = 400) -> SpeedBand:
     """Undamped band [Hz] of an isotropic hub from the quartic's discriminant (< 0 inside).
 
@@ -456,7 +449,7 @@ def coalescence_band_discriminant(params: ColemanParams,
     """
     if params.k_hub[0] != params.k_hub[1]:
         raise ValueError("the quartic holds for an isotropic hub only (k_x == k_y)")
-    speeds = np.linspace(speed_range[0], speed_range[1], n_scan + 1)
+    speeds = np.linspace(range_hz[0], range_hz[1], n_scan + 1)
     vals = [_discriminant(_quartic(params, float(n))) for n in speeds]
     edges = [scipy.optimize.brentq(lambda n: _discriminant(_quartic(params, n)),
                                    float(speeds[i]), float(speeds[i + 1]), xtol=1e-13)

@@ -34,6 +34,7 @@ import mujoco
 import numpy as np
 
 from rotorsim.build import fingerprint, omega_max_estimate, sim_timestep, to_xml
+from rotorsim.build.rotor import Rotor, RotorLike, spec_of
 from rotorsim.progress import ProgressBar
 from rotorsim.sim.log import DEFAULT_CHUNK_SIZE, LogWriter
 from rotorsim.sim.perturb import Kick, Perturbation, prepare_kick
@@ -478,7 +479,7 @@ def _open_log(path: Path, rotor: RotorSpec, plan: _Plan, xml: str, model: mujoco
 
 
 def simulate(
-    rotor: RotorSpec,
+    rotor: RotorLike,
     speed_hz: float,
     duration_s: float,
     *,
@@ -499,7 +500,7 @@ def simulate(
 
     Parameters
     ----------
-    rotor : RotorSpec
+    rotor : Rotor or RotorSpec
         The rotor; the model is compiled from ``to_xml(rotor)`` (the text
         attached to the log).
     speed_hz : float
@@ -547,9 +548,12 @@ def simulate(
         rotor cannot take, a step beyond the integrator's stability limit,
         or an unknown integrator.
     """
+    given = rotor
+    rotor = spec_of(given)
     plan = _plan(rotor, speed_hz, duration_s, spinup_s, hold_s, perturb, dt, integrator,
                  log_every, tf_every, max_hub_m, max_angle_rad)
-    xml = to_xml(rotor)
+    # A model of its own: the run changes its timestep and integrator.
+    xml = given.xml if isinstance(given, Rotor) else to_xml(rotor)
     model = mujoco.MjModel.from_xml_string(xml)
     model.opt.timestep = plan.dt
     model.opt.integrator = plan.mj_integrator
