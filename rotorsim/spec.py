@@ -43,6 +43,7 @@ __all__ = [
     "load_toml",
     "rotor_from_dict",
     "rotor_to_dict",
+    "toml_data",
 ]
 
 #: Joint degrees of freedom a blade joint can have, in the order they are
@@ -507,12 +508,17 @@ def dump_toml(rotor: RotorSpec, path: str | Path) -> None:
     tmp.replace(path)
 
 
-def loads_toml(text: str, *, source: str = "<string>") -> RotorSpec:
-    """Parse a rotor from TOML text."""
+def toml_data(text: str, *, source: str = "<string>") -> dict[str, Any]:
+    """The plain dict of TOML text (before validation); errors name ``source``."""
     try:
-        data = tomllib.loads(text)
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise SpecError(f"{source}: not valid TOML: {exc}") from None
+
+
+def loads_toml(text: str, *, source: str = "<string>") -> RotorSpec:
+    """Parse a rotor from TOML text."""
+    data = toml_data(text, source=source)
     try:
         return rotor_from_dict(data)
     except SpecError as exc:

@@ -58,11 +58,14 @@ def add_model_options(p: argparse.ArgumentParser) -> None:
     """The options that change a case's discretisation: ``--bodies``, ``--dofs``."""
     p.add_argument("--bodies", type=count("--bodies"), help="rigid bodies per blade")
     p.add_argument("--dofs", help="comma-separated blade DOFs, e.g. flap,lag")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a key of the case (dotted TOML key, TOML value), "
+                        "e.g. --set hub.mass=200; repeatable")
 
 
 def rotor_from_args(args: argparse.Namespace) -> RotorSpec:
     """The case named by ``args.case``, with ``--bodies`` / ``--dofs`` applied."""
-    rotor = load_case(args.case)
+    rotor = load_case(args.case, getattr(args, "set", None) or ())
     if getattr(args, "bodies", None):
         rotor = rotor.with_bodies(args.bodies)
     if getattr(args, "dofs", None):

@@ -1,0 +1,99 @@
+"""``--set KEY=VALUE``: override keys of a rotor description before it is validated.
+
+Keys are dotted TOML keys of the case file's layout (``hub.mass``,
+``blade.section.ea``, ``blade.damping_time``); values use TOML value syntax
+(``2e4``, ``[0, 0, 1e7]``, ``"hencky"``, ``true``), a bare word being taken
+as a string. A key must exist in the layout: either in the case file itself
+or among the keys the format defines (what :func:`rotorsim.spec.rotor_to_dict`
+writes, defaults included). The result is validated like the file, so a bad
+value is refused naming its key.
+"""
+
+from __future__ import annotations
+
+import copy
+import re
+import sys
+from collections.abc import Sequence
+from typing import Any
+
+from rotorsim.spec import SpecError, rotor_from_dict, rotor_to_dict
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+__all__ = ["apply_overrides", "parse_setting"]
+
+_BARE = re.compile(r"[A-Za-z_][A-Za-z0-9_\-]*")
+
+
+def parse_setting(text: str) -> tuple[tuple[str, ...], Any]:
+    """``"a.b.c=VALUE"`` as (("a", "b", "c"), value).
+
+    Raises
+    ------
+    SpecError
+        For a missing ``=``, an empty key part, or a value that is not TOML.
+    """
+    key, sep, raw = text.partition("=")
+    key, raw = key.strip(), raw.strip()
+    parts = tuple(p.strip() for p in key.split("."))
+    if not sep or not key or not all(parts):
+        raise SpecError(f"--set {text!r}: expected KEY=VALUE with a dotted key, "
+                        "e.g. hub.mass=200")
+    if not raw:
+        raise SpecError(f"--set {key}: no value given")
+    try:
+        value = tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        if not _BARE.fullmatch(raw):
+            raise SpecError(f"--set {key}={raw}: not a TOML value (strings with spaces or "
+                            "symbols need quotes)") from None
+        value = raw
+    return parts, value
+
+
+def _has(node: Any, key: str) -> bool:
+    return isinstance(node, dict) and key in node
+
+
+def apply_overrides(data: dict[str, Any], settings: Sequence[str]) -> dict[str, Any]:
+    """A copy of the TOML dict ``data`` with each ``KEY=VALUE`` of ``settings`` applied.
+
+    Parameters
+    ----------
+    data : dict
+        A rotor description in its TOML layout (as read from the file).
+    settings : sequence of str
+        ``KEY=VALUE`` overrides, applied in order.
+
+    Raises
+    ------
+    SpecError
+        Naming the key: one that the layout does not have, or a value that is
+        not TOML. (Invalid values are refused later, by the validation.)
+    """
+    out = copy.deepcopy(data)
+    known = rotor_to_dict(rotor_from_dict(data))
+    for text in settings:
+        parts, value = parse_setting(text)
+        node, ref = out, known
+        for i, part in enumerate(parts):
+            last = i == len(parts) - 1
+            if not (_has(node, part) or _has(ref, part)):
+                where = ".".join(parts[:i]) or "the case"
+                raise SpecError(f"--set {'.'.join(parts)}: no key {part!r} in {where} "
+                                "(see docs/toml-reference.md)")
+            if last:
+                node[part] = value
+                break
+            ref = ref.get(part) if isinstance(ref, dict) else None
+            if not isinstance(node.get(part), dict):
+                if not isinstance(ref, dict):
+                    raise SpecError(f"--set {'.'.join(parts)}: {'.'.join(parts[:i + 1])} "
+                                    "is a value, not a table")
+                node[part] = {}
+            node = node[part]
+    return out
