@@ -370,3 +370,18 @@ def test_bad_arguments(kwargs: dict, name: str) -> None:
     speed = args.pop("speed_hz")
     with pytest.raises(ValueError, match=name):
         fe_modes(BLADE, speed, **args)
+
+
+def test_span_shapes_follow_the_symmetry_adapted_shapes():
+    # Regression: inside degenerate clusters (the 1K pairs of the stiff rotor at
+    # rest) `fe_shapes` stayed in the solver's raw basis while `shapes` and the
+    # labels were re-based onto pure nodal diameters (8.6e-5 apart here, more
+    # on finer meshes), so span-wise plots of those modes mixed two modes.
+    m = fe_modes(ROTOR4, 0.0, n_modes=24, n_elements=8)
+    cols = {name: i for i, name in enumerate(m.dof_names)}
+    for comp in ("u", "v", "w", "alpha"):
+        for k in range(ROTOR4.n_blades):
+            idx = [cols[f"blade{k}/node{j:02d}/{comp}"] for j in range(1, 9)]
+            np.testing.assert_allclose(m.fe_shapes[comp][:, k, 1:], m.shapes[:, idx],
+                                       rtol=0, atol=1e-12)
+            np.testing.assert_array_equal(m.fe_shapes[comp][:, k, 0], 0)

@@ -272,22 +272,26 @@ def fe_modes(rotor: RotorSpec, speed_hz: float, *, n_elements: int = 32,
     shares = {kind: v / total for kind, v in shares.items()}
     full = np.zeros((asm.n_full, nm), dtype=complex)
     full[asm.free] = q
-    nbd, nbl = asm.n_blade_dofs, rotor.n_blades
-    nodes = full[6:].T.reshape(nm, nbl, nbd // 6, 6)
-    fe_shapes = {}
-    for name, col in (("u", 0), ("v", 1), ("w", 2), ("alpha", 3)):
-        vals = np.zeros((nm, nbl, nbd // 6 + 1), dtype=complex)
-        vals[:, :, 1:] = nodes[..., col]
-        fe_shapes[name] = vals
     method = f"fe-{int(n_elements)}" + ("-exact" if axial_force == "exact" else "")
-    return _labelled(rotor, speed, asm, lam, full, shares, method=method,
-                     node_x=asm.node_x, fe_shapes=fe_shapes)
+    return _labelled(rotor, speed, asm, lam, full, shares, method=method, node_x=asm.node_x)
+
+
+def _span_shapes(shapes: NDArray[np.complex128], n_blades: int, n_blade_dofs: int,
+                 offset: int) -> dict[str, NDArray[np.complex128]]:
+    """u, v, w, alpha (m, n_blades, nodes + root) of the blade columns of ``shapes``."""
+    nm = shapes.shape[0]
+    nodes = shapes[:, offset:].reshape(nm, n_blades, n_blade_dofs // 6, 6)
+    out = {}
+    for name, col in (("u", 0), ("v", 1), ("w", 2), ("alpha", 3)):
+        vals = np.zeros((nm, n_blades, n_blade_dofs // 6 + 1), dtype=complex)
+        vals[:, :, 1:] = nodes[..., col]
+        out[name] = vals
+    return out
 
 
 def _labelled(rotor: RotorSpec, speed: float, asm: Assembly, lam: NDArray[np.complex128],
               full: NDArray[np.complex128], shares: dict[str, NDArray[np.float64]], *,
-              method: str, node_x: NDArray[np.float64],
-              fe_shapes: dict[str, NDArray[np.complex128]]) -> Modes:
+              method: str, node_x: NDArray[np.float64]) -> Modes:
     """The FE eigenpairs as labelled :class:`Modes` (names, weights, labels).
 
     ``full`` holds the modes as columns over the full DOF vector (6 hub DOFs,
@@ -321,6 +325,9 @@ def _labelled(rotor: RotorSpec, speed: float, asm: Assembly, lam: NDArray[np.com
         blade_vectors = shapes[:, index]
     labels = label_modes(lam.imag / (2.0 * math.pi), shares, blade_vectors,
                          asm.blade_weights if nbl > 1 else None, hub_kinetic, speed_hz=speed)
+    # The span-wise shapes from the final (symmetry-adapted) shapes, so that
+    # both describe the same mode inside a degenerate cluster.
+    fe_shapes = _span_shapes(shapes, nbl, nbd, 6 if hub else 0)
     return Modes(speed_hz=speed, method=method, eigenvalues=lam, dof_names=tuple(names),
                  shapes=shapes, labels=tuple(labels), n_blades=nbl, weights=weights,
                  node_x=node_x, fe_shapes=fe_shapes)
