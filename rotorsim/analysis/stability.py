@@ -161,10 +161,14 @@ def least_stable(lin: LinearSystem) -> complex:
     return complex(rightmost(lin.state_matrix(), lin.n_dof, 1).eigenvalues[0])
 
 
-def _mode_name(lin: LinearSystem, n_modes: int) -> tuple[str, float]:
-    """Label and frequency [Hz] of the least stable mode of ``lin``."""
-    sol = rightmost(lin.state_matrix(), lin.n_dof, 1)
-    lam = complex(sol.eigenvalues[0])
+def _mode_name(lin: LinearSystem, n_modes: int, lam: complex | None = None
+               ) -> tuple[str, float]:
+    """Label and frequency [Hz] of the least stable mode of ``lin``.
+
+    ``lam``: its rightmost eigenvalue [1/s] when already known (saves a dense solve).
+    """
+    if lam is None:
+        lam = least_stable(lin)
     m = modes(lin, n_modes)
     cands = np.concatenate([m.eigenvalues, m.aperiodic_eigenvalues + 0j])
     labs = m.labels + m.aperiodic_labels
@@ -218,21 +222,22 @@ def stability(
         raise ValueError(f"step_hz and tol_hz must be positive, got {step_hz}, {tol_hz}")
     failed: dict[float, str] = {}
     warnings: list[str] = []
-    cache: dict[float, float] = {}
+    # The rightmost eigenvalue [1/s] at each speed solved: the band's mode is
+    # named from it at the peak without a second dense solve.
+    cache: dict[float, complex] = {}
 
     def growth(speed: float) -> float | None:
         if speed in cache:
-            return cache[speed]
+            return cache[speed].real
         if speed in failed:
             return None
         try:
             lin = linearise(model, equilibrium(model, speed))
-            g = least_stable(lin).real
+            cache[speed] = least_stable(lin)
         except AnalysisError as exc:
             failed[speed] = str(exc)
             return None
-        cache[speed] = g
-        return g
+        return cache[speed].real
 
     n = max(2, int(math.ceil((b - a) / step_hz)) + 1)
     scan = np.linspace(a, b, n)
@@ -293,7 +298,7 @@ def stability(
             at = round(float(at), 6)
             try:
                 lin = linearise(model, equilibrium(model, at))
-                mode, freq = _mode_name(lin, n_modes)
+                mode, freq = _mode_name(lin, n_modes, cache.get(at))
             except AnalysisError as exc:
                 mode, freq = f"unknown ({exc})", None
             result.append(Band(onset_hz=onset, end_hz=end, peak_growth_per_s=float(peak),
