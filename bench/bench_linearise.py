@@ -6,8 +6,11 @@ phase and the ratio of the linearisation's time to the time of the 2 nv + 1
 model evaluations (mj_step) that a one-sided difference needs -- the floor
 of any finite-difference linearisation, measured in the same run -- and the
 time of the ``analytic_vel`` linearisation (analytic velocity derivatives,
-differences in q only) against today's ``transition`` one, timed
+differences in q only, the default) against the ``transition`` one, timed
 alternately in the same run, with its largest relative frequency change.
+A last table gives the per-speed cost of the 4 x 32 rotor over the 32-body
+blade (target <= 4) with the cyclic symmetry (default: blade 0 and hub
+differenced, solved per nodal diameter) and without it (``cyclic=False``).
 
     python bench/bench_linearise.py [--repeat N]
 """
@@ -46,14 +49,15 @@ def bench(name: str, rotor, repeat: int) -> dict:
     # Old and new alternately, so that load on the shared cores hits both.
     t_old, t_new, fast = [], [], None
     for _ in range(repeat):
-        t_old.append(_median(lambda: linearise(model, eq), 1)[0])
+        t_old.append(_median(lambda: linearise(model, eq, linearisation="transition"), 1)[0])
         t, fast = _median(lambda: linearise(model, eq, linearisation="analytic_vel"), 1)
         t_new.append(t)
-    f_old = modes(lin, 20).frequencies_hz
+    f_old = modes(linearise(model, eq, linearisation="transition"), 20).frequencies_hz
     f_new = modes(fast, 20).frequencies_hz
     d_freq = float(np.max(np.abs(f_new - f_old) / f_old))
 
     # The floor: 2 nv + 1 Euler steps from the equilibrium state.
+    saved = (model.opt.timestep, model.opt.integrator)
     model.opt.timestep, model.opt.integrator = LINEARISE_DT, mujoco.mjtIntegrator.mjINT_EULER
     data = mujoco.MjData(model)
     n_eval = 2 * model.nv + 1
@@ -64,7 +68,10 @@ def bench(name: str, rotor, repeat: int) -> dict:
             mujoco.mj_step(model, data)
 
     t_evals, _ = _median(evals, repeat)
-    return {"case": name, "nv": model.nv, "eq": t_eq, "lin": t_lin, "eig": t_eig,
+    model.opt.timestep, model.opt.integrator = saved
+    t_full = _median(lambda: modes(linearise(model, equilibrium(model, SPEED_HZ),
+                                             cyclic=False), 20), repeat)[0]
+    return {"full": t_eq + t_full,"case": name, "nv": model.nv, "eq": t_eq, "lin": t_lin, "eig": t_eig,
             "total": t_eq + t_lin + t_eig, "evals": t_evals, "ratio": t_lin / t_evals,
             "old": statistics.median(t_old), "new": statistics.median(t_new),
             "speedup": statistics.median(t_new) / statistics.median(t_old), "d_freq": d_freq}
@@ -101,6 +108,15 @@ def main() -> None:
               f"{r['speedup']:>8.2f} {r['d_freq']:>11.1e}")
     print("target: total <= 50 ms per speed for 32 bodies; lin/evals ~2 means centred "
           "differences (4 nv + 1 evaluations) at the cost of plain model evaluations")
+    print()
+    blade, rotor = rows[0], rows[-1]
+    print(f"{'per speed, defaults':<34} {'ms':>8} {'/ 32-body blade':>16}")
+    print(f"{'32-body blade':<34} {1e3 * blade['total']:>8.1f} {1.0:>16.2f}")
+    print(f"{'4 x 32 rotor, cyclic (default)':<34} {1e3 * rotor['total']:>8.1f} "
+          f"{rotor['total'] / blade['total']:>16.2f}")
+    print(f"{'4 x 32 rotor, cyclic=False':<34} {1e3 * rotor['full']:>8.1f} "
+          f"{rotor['full'] / blade['total']:>16.2f}")
+    print("target: the rotor <= 4x the blade")
 
 
 if __name__ == "__main__":

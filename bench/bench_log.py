@@ -2,11 +2,13 @@
 
 Usage::
 
-    python bench/bench_log.py                  # 4, 8 and 16 flap + lag bodies, 10 s each
+    python bench/bench_log.py                  # simulate's default, 4, 8, 16 flap + lag; 10 s
     python bench/bench_log.py --span 20 --repeat 5
 
-For rotor4-soft reduced to 4, 8 and 16 flap + lag bodies per blade (RK4 at
-the default step, default sampling: ~20 ms, ``/tf`` at <= 25 Hz), one run
+For rotor4-soft as ``simulate`` integrates it by default (the reduced chain
+of ``rotorsim.sim.discretisation``: 20 lag bodies per blade, RK4 at
+1 / omega_max) and reduced to 4, 8 and 16 flap + lag bodies per blade (RK4
+at the default step; default sampling: ~20 ms, ``/tf`` at <= 25 Hz), one run
 without a log gives the simulation's wall time per sample; the states it
 sampled are then written again through :class:`rotorsim.sim.LogWriter`
 exactly as :func:`rotorsim.sim.simulate` writes them (``/tf`` poses from
@@ -30,6 +32,7 @@ import mujoco
 from rotorsim import load_case
 from rotorsim.build import to_xml
 from rotorsim.sim import SimResult, simulate
+from rotorsim.sim.discretisation import sim_discretisation
 from rotorsim.sim.probe import Probe
 from rotorsim.sim.simulate import _open_log, _plan
 from rotorsim.spec import RotorSpec
@@ -38,13 +41,21 @@ SPEED_HZ = 5.0
 
 
 def _run(rotor: RotorSpec, span: float, out: Path | None) -> SimResult:
+    # model="full": the rotor as given (the default one is already reduced).
     return simulate(rotor, SPEED_HZ, span, spinup_s=0.2 * span, hold_s=0.05 * span,
-                    perturb="hub:1", out=out)
+                    perturb="hub:1", out=out, model="full", linear=False,
+                    dt=_dt(rotor))
+
+
+def _dt(rotor: RotorSpec) -> float | None:
+    """simulate's default step for the default model, None (the usual default) otherwise."""
+    d = sim_discretisation(load_case("rotor4-soft"))
+    return d.dt_s if rotor == d.rotor else None
 
 
 def _log_us(rotor: RotorSpec, res: SimResult, span: float, out: Path) -> float:
     """us per sample of writing ``res``'s samples as ``simulate`` does (writer closed)."""
-    plan = _plan(rotor, SPEED_HZ, span, 0.2 * span, 0.05 * span, "hub:1", None, "rk4",
+    plan = _plan(rotor, SPEED_HZ, span, 0.2 * span, 0.05 * span, "hub:1", _dt(rotor), "rk4",
                  None, None, 1.0, 1.0)
     xml = to_xml(rotor)
     model = mujoco.MjModel.from_xml_string(xml)
@@ -69,7 +80,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--span", type=float, default=10.0, help="simulated time per run [s]")
     parser.add_argument("--repeat", type=int, default=3, help="runs per variant, best kept")
-    parser.add_argument("--bodies", default="4,8,16", help="bodies per blade, comma-separated")
+    parser.add_argument("--bodies", default="4,8,16",
+                        help="flap + lag bodies per blade, comma-separated (after the default)")
     args = parser.parse_args()
     base = load_case("rotor4-soft")
     head = (f"{'model':<28} {'samples':>8} {'sim us/sample':>14} {'log us/sample':>14} "
@@ -78,8 +90,10 @@ def main() -> None:
     print("-" * len(head))
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "bench.mcap"
-        for b in (int(x) for x in args.bodies.split(",")):
-            rotor = base.with_bodies(b).with_dofs(("flap", "lag"))
+        rows = [("default: 4x20 lag, 1/w", sim_discretisation(base).rotor)] + [
+            (f"rotor4-soft 4x{b} flap+lag", base.with_bodies(b).with_dofs(("flap", "lag")))
+            for b in (int(x) for x in args.bodies.split(",") if x)]
+        for label, rotor in rows:
             sim = logged = log = float("inf")
             res = None
             for _ in range(args.repeat):
@@ -92,7 +106,7 @@ def main() -> None:
                 log = min(log, _log_us(rotor, res, args.span, out))
             n = res.time.size
             sim_us = 1e6 * sim / n
-            print(f"{f'rotor4-soft 4x{b} flap+lag':<28} {n:>8} {sim_us:>14.1f} {log:>14.1f} "
+            print(f"{label:<28} {n:>8} {sim_us:>14.1f} {log:>14.1f} "
                   f"{100 * log / sim_us:>7.1f}% {1e6 * (logged - sim) / n:>18.1f}")
 
 

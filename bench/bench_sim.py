@@ -6,11 +6,13 @@ Usage::
     python bench/bench_sim.py --full-span 0.02 --demo-span 5
 
 Rows: rotor4-soft with 32 bodies and all DOFs (RK4 and semi-implicit Euler
-at dt = sim_timestep = 0.5 / omega_max, a short span only), and the reduced
-demo model (4 bodies, flap + lag, RK4) used by tests/test_sim.py, each
+at dt = sim_timestep = 0.5 / omega_max, a short span only; ``model="full"``),
+``simulate``'s default model of it (20 lag bodies per blade, RK4 at
+1 / omega_max: ``rotorsim.sim.discretisation``), and the reduced demo model
+(4 bodies, flap + lag, RK4) used by tests/test_sim.py, each
 without a log, with the default log (a sample every ~20 ms, /tf at 25 Hz)
 and with a denser (32-body Euler: every 41 steps, ~0.5 ms) or sparser
-(demo: every 5 steps, ~5 ms) log. The overhead column
+(default and demo: every 5 steps) log. The overhead column
 is wall(log) / wall(no log) - 1; the target is at most 20 %.
 """
 
@@ -25,13 +27,19 @@ from rotorsim.sim import simulate
 from rotorsim.spec import RotorSpec
 
 
-def _run(rotor: RotorSpec, span: float, integrator: str, out: Path | None,
+def _run(rotor: RotorSpec | str, span: float, integrator: str, out: Path | None,
          log_every: int | None, repeat: int) -> tuple[float, float, int, float]:
-    """Best wall time [s] of ``repeat`` runs; also sim span [s], log_every, dt [s]."""
+    """Best wall time [s] of ``repeat`` runs; also sim span [s], log_every, dt [s].
+
+    ``rotor`` "default": rotor4-soft as ``simulate`` integrates it by default.
+    """
     best = None
+    model = "reduced" if rotor == "default" else "full"
+    spec = load_case("rotor4-soft") if isinstance(rotor, str) else rotor
     for _ in range(repeat):
-        res = simulate(rotor, 5.0, span, spinup_s=0.4 * span, hold_s=0.1 * span,
-                       perturb="hub:1", integrator=integrator, out=out, log_every=log_every)
+        res = simulate(spec, 5.0, span, spinup_s=0.4 * span, hold_s=0.1 * span,
+                       perturb="hub:1", integrator=integrator, out=out, log_every=log_every,
+                       model=model, linear=False)
         best = res if best is None or res.wall_s < best.wall_s else best
     assert best is not None
     return best.wall_s, best.steps * best.dt, best.log_every, best.dt
@@ -43,6 +51,8 @@ def main() -> None:
                         help="simulated time of the 32-body runs [s] (default 0.05)")
     parser.add_argument("--demo-span", type=float, default=30.0,
                         help="simulated time of the demo runs [s] (default 30)")
+    parser.add_argument("--default-span", type=float, default=3.0,
+                        help="simulated time of the default-model runs [s] (default 3)")
     parser.add_argument("--repeat", type=int, default=3,
                         help="runs per row, the fastest kept (default 3)")
     args = parser.parse_args()
@@ -52,6 +62,7 @@ def main() -> None:
     cases = [
         ("rotor4-soft 4x32 all DOFs", full, "rk4", args.full_span, args.repeat, [None, 405]),
         ("rotor4-soft 4x32 all DOFs", full, "euler", args.full_span, args.repeat, [None, 41]),
+        ("default 4x20 lag", "default", "rk4", args.default_span, args.repeat, [None, 5]),
         ("demo 4x4 flap+lag", demo, "rk4", args.demo_span, args.repeat, [None, 5]),
     ]
     head = (f"{'model':<26} {'integrator':<10} {'dt [s]':>9} {'log every':>14} "

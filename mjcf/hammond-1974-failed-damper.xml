@@ -43,7 +43,7 @@
             <site name="blade0/tip" size="0.01" pos="5.6 0 0"/>
           </body>
         </frame>
-        <frame name="blade1" pos="0 0.3048 0" quat="0.707107 0 0 0.707107">
+        <frame name="blade1" pos="0 0.3048 0" quat="0.7071067811865476 0 0 0.7071067811865475">
           <body name="blade1/seg00">
             <inertial pos="3.04636 0 0" mass="94.9" diaginertia="1.0847e-06 203.996 203.996"/>
             <joint name="blade1/hinge/lag" damping="4067.5"/>
@@ -59,7 +59,7 @@
             <site name="blade2/tip" size="0.01" pos="5.6 0 0"/>
           </body>
         </frame>
-        <frame name="blade3" pos="0 -0.3048 0" quat="-0.707107 0 0 0.707107">
+        <frame name="blade3" pos="0 -0.3048 0" quat="-0.7071067811865475 0 0 0.7071067811865476">
           <body name="blade3/seg00">
             <inertial pos="3.04636 0 0" mass="94.9" diaginertia="1.0847e-06 203.996 203.996"/>
             <joint name="blade3/hinge/lag" damping="4067.5"/>

@@ -301,7 +301,7 @@
             </body>
           </body>
         </frame>
-        <frame name="blade1" quat="0.707107 0 0 0.707107">
+        <frame name="blade1" quat="0.7071067811865476 0 0 0.7071067811865475">
           <body name="blade1/root">
             <inertial pos="0.0625 0 0" mass="3.495" diaginertia="0.0123781 0.00527891 0.0162008"/>
             <geom name="blade1/root" size="0.0625 0.1 0.025" pos="0.0625 0 0" type="box" contype="0" conaffinity="0" group="1" density="0"/>
@@ -827,7 +827,7 @@
             </body>
           </body>
         </frame>
-        <frame name="blade3" quat="-0.707107 0 0 0.707107">
+        <frame name="blade3" quat="-0.7071067811865475 0 0 0.7071067811865476">
           <body name="blade3/root">
             <inertial pos="0.0625 0 0" mass="3.495" diaginertia="0.0123781 0.00527891 0.0162008"/>
             <geom name="blade3/root" size="0.0625 0.1 0.025" pos="0.0625 0 0" type="box" contype="0" conaffinity="0" group="1" density="0"/>

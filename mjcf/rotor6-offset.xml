@@ -304,7 +304,7 @@
             </body>
           </body>
         </frame>
-        <frame name="blade1" pos="0 0 2" quat="0.866025 0 0 0.5">
+        <frame name="blade1" pos="0 0 2" quat="0.8660254037844387 0 0 0.49999999999999994">
           <body name="blade1/root">
             <inertial pos="0.0625 0 0" mass="3.495" diaginertia="0.0123781 0.00527891 0.0162008"/>
             <geom name="blade1/root" size="0.0625 0.1 0.025" pos="0.0625 0 0" type="box" contype="0" conaffinity="0" group="1" density="0"/>
@@ -567,7 +567,7 @@
             </body>
           </body>
         </frame>
-        <frame name="blade2" pos="0 0 2" quat="0.5 0 0 0.866025">
+        <frame name="blade2" pos="0 0 2" quat="0.5000000000000001 0 0 0.8660254037844386">
           <body name="blade2/root">
             <inertial pos="0.0625 0 0" mass="3.495" diaginertia="0.0123781 0.00527891 0.0162008"/>
             <geom name="blade2/root" size="0.0625 0.1 0.025" pos="0.0625 0 0" type="box" contype="0" conaffinity="0" group="1" density="0"/>
@@ -1093,7 +1093,7 @@
             </body>
           </body>
         </frame>
-        <frame name="blade4" pos="0 0 2" quat="-0.5 0 0 0.866025">
+        <frame name="blade4" pos="0 0 2" quat="-0.4999999999999998 0 0 0.8660254037844387">
           <body name="blade4/root">
             <inertial pos="0.0625 0 0" mass="3.495" diaginertia="0.0123781 0.00527891 0.0162008"/>
             <geom name="blade4/root" size="0.0625 0.1 0.025" pos="0.0625 0 0" type="box" contype="0" conaffinity="0" group="1" density="0"/>
@@ -1356,7 +1356,7 @@
             </body>
           </body>
         </frame>
-        <frame name="blade5" pos="0 0 2" quat="-0.866025 0 0 0.5">
+        <frame name="blade5" pos="0 0 2" quat="-0.8660254037844387 0 0 0.49999999999999994">
           <body name="blade5/root">
             <inertial pos="0.0625 0 0" mass="3.495" diaginertia="0.0123781 0.00527891 0.0162008"/>
             <geom name="blade5/root" size="0.0625 0.1 0.025" pos="0.0625 0 0" type="box" contype="0" conaffinity="0" group="1" density="0"/>

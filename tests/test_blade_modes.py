@@ -70,9 +70,9 @@ def test_frequencies_insensitive_to_fd_step(blade_model, speed, method):
 def test_log_eigenvalues_integrator_error_below_1e5(blade_model):
     """log(z)/dt carries the Euler step's error; halving dt shows it is < 1e-5."""
     eq = equilibrium(blade_model, 6.0)
-    lin = linearise(blade_model, eq, dt=1e-5)
+    lin = linearise(blade_model, eq, linearisation="transition", dt=1e-5)
     f_log = modes(lin, N_MODES, eigen_method="log").frequencies_hz
-    f_half = modes(linearise(blade_model, eq, dt=0.5e-5), N_MODES,
+    f_half = modes(linearise(blade_model, eq, linearisation="transition", dt=0.5e-5), N_MODES,
                    eigen_method="log").frequencies_hz
     f_exact = modes(lin, N_MODES).frequencies_hz
     # Error ~ dt^2: the dt-halving difference is 3/4 of the error at dt.
@@ -82,7 +82,7 @@ def test_log_eigenvalues_integrator_error_below_1e5(blade_model):
 
 def test_exact_recovery_has_no_spurious_growth(blade_model):
     eq = equilibrium(blade_model, 6.0)
-    lin = linearise(blade_model, eq)
+    lin = linearise(blade_model, eq, linearisation="transition")
     exact = modes(lin, N_MODES)
     log = modes(lin, N_MODES, eigen_method="log")
     # An undamped conservative blade: all growth rates are zero.

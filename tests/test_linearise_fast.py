@@ -80,9 +80,12 @@ def test_soft_rotor_unstable_and_neutral():
     neutral = np.abs(g_old) < NOISE_GROWTH
     assert neutral.sum() >= N_MODES - 2
     assert np.all(np.abs(g_new[neutral]) < NOISE_GROWTH)
+    # The coalesced pair (growth +-2.06 1/s at one frequency) may come in
+    # either order, so the unstable ones are compared as a set.
     unstable = g_old > GROWTH_THRESHOLD
     assert unstable.any()  # ground resonance, 2.06 1/s
-    np.testing.assert_allclose(g_new[unstable], g_old[unstable], rtol=0, atol=NOISE_GROWTH)
+    np.testing.assert_allclose(np.sort(g_new[g_new > GROWTH_THRESHOLD]), np.sort(g_old[unstable]),
+                               rtol=0, atol=NOISE_GROWTH)
 
 
 @pytest.mark.parametrize(("case", "speed"), [("rotor3-bdamp.toml", 3.0),

@@ -30,15 +30,17 @@ frequencies of the Princeton blade).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import mujoco
 import numpy as np
 
+from rotorsim.analysis.cyclic import Cyclic, cyclic_layout, model_asymmetry
 from rotorsim.analysis.equilibrium import Equilibrium, drive_dof, state_data
 
 __all__ = ["LINEARISATIONS", "LINEARISE_DT", "LinearSystem", "linearise"]
 
-#: The linearisation paths :func:`linearise` offers (the first is the default).
+#: The linearisation paths :func:`linearise` offers (the default: ``analytic_vel``).
 LINEARISATIONS = ("transition", "inverse", "analytic_vel")
 
 #: Time step [s] of the Euler step that ``mjd_transitionFD`` differentiates.
@@ -78,6 +80,12 @@ class LinearSystem:
     accel_q, accel_v : numpy.ndarray or None
         d(qacc)/dq [1/s^2] and d(qacc)/dv [1/s] of the retained DOFs
         (``analytic_vel`` only, else None).
+    cyclic : Cyclic or None
+        The rotor's cyclic symmetry on the retained DOFs, where the model has
+        one (identical blades, isotropic hub and support): the eigen-solvers
+        then work per nodal diameter (:mod:`rotorsim.analysis.cyclic`).
+    cyclic_note : str
+        Why ``cyclic`` is None ("" when it is not).
     """
 
     speed_hz: float
@@ -93,6 +101,8 @@ class LinearSystem:
     fingerprint: str
     accel_q: np.ndarray | None = None
     accel_v: np.ndarray | None = None
+    cyclic: Cyclic | None = None
+    cyclic_note: str = ""
 
     @property
     def n_dof(self) -> int:
@@ -160,8 +170,8 @@ def _smooth_vel(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
 
 
 def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
-                  keep: np.ndarray, eps: float, centered: bool
-                  ) -> dict[str, np.ndarray]:
+                  keep: np.ndarray, eps: float, centered: bool, cyclic: bool | None
+                  ) -> dict[str, Any]:
     """The ``analytic_vel`` matrices of the retained DOFs (see :func:`linearise`).
 
     ``data`` is at the equilibrium (``state_data``) on entry and on return.
@@ -184,16 +194,28 @@ def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
     # the residual force G(q) = F(q) - M(q) a* needs no mass matrix or
     # factorisation, the position stage's expensive part (dense for a chain).
     data.qacc[:] = acc
+
+    def rows_of(dofs: np.ndarray) -> np.ndarray:
+        out = np.zeros((len(dofs), nv))
+        dq = np.zeros(nv)
+        for row, j in enumerate(dofs):
+            dq[j] = eps
+            plus = _residual_force(model, data, eq, dq, 1.0)
+            if centered:
+                out[row] = (plus - _residual_force(model, data, eq, dq, -1.0)) / (2.0 * eps)
+            else:
+                out[row] = (plus - _residual_force(model, data, eq, dq, 0.0)) / eps
+            dq[j] = 0.0
+        return out
+
+    cyc, note = (None, "not asked for") if cyclic is False else _symmetry(model)
     dgdq = np.zeros((keep.size, nv))
-    dq = np.zeros(nv)
-    for row, j in enumerate(keep):
-        dq[j] = eps
-        plus = _residual_force(model, data, eq, dq, 1.0)
-        if centered:
-            dgdq[row] = (plus - _residual_force(model, data, eq, dq, -1.0)) / (2.0 * eps)
-        else:
-            dgdq[row] = (plus - _residual_force(model, data, eq, dq, 0.0)) / eps
-        dq[j] = 0.0
+    if cyc is None:
+        dgdq[:] = rows_of(keep)
+    else:
+        dgdq, cyc, note = _cyclic_rows(cyc, keep, rows_of)
+    if cyclic is True and cyc is None:
+        raise ValueError(f"cyclic=True, but the rotor has no cyclic symmetry: {note}")
     # Back at the equilibrium, so that data.qLD factorises M there.
     data.qpos[:], data.qvel[:] = eq.qpos, eq.qvel
     mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_NONE, 1)
@@ -203,13 +225,115 @@ def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
     # armature in, as the transition path does.
     dfdv = np.ascontiguousarray(deriv.T[keep])
     sol_q, sol_v = np.zeros((keep.size, nv)), np.zeros((keep.size, nv))
-    mujoco.mj_solveM(model, data, sol_q, dgdq)
-    mujoco.mj_solveM(model, data, sol_v, dfdv)
+    if cyc is None:
+        mujoco.mj_solveM(model, data, sol_q, dgdq)
+        mujoco.mj_solveM(model, data, sol_v, dfdv)
+    else:
+        # M commutes with P too: solve for blade 0's rows (and the hub's and
+        # support's), turn them into the other blades'.
+        _cyclic_solve(model, data, cyc, keep, dgdq, sol_q)
+        _cyclic_solve(model, data, cyc, keep, dfdv, sol_v)
     return {"accel_q": np.ascontiguousarray(sol_q.T[keep]),
             "accel_v": np.ascontiguousarray(sol_v.T[keep]),
             "stiffness": -np.ascontiguousarray(dgdq[:, keep].T),
             "damping": -np.ascontiguousarray(dfdv[:, keep].T),
-            "mass": full[np.ix_(keep, keep)].copy()}
+            "mass": full[np.ix_(keep, keep)].copy(),
+            "cyclic": None if cyc is None else _restrict(cyc, keep),
+            "cyclic_note": note}
+
+
+#: Largest difference between an entry dG_i/dq_j of a finite-differenced
+#: row of blade k and blade 0's turned by the symmetry, relative to
+#: sqrt(|K_ii K_jj|) (measured: see docs/linearisation.md, "Cyclic symmetry").
+_CYCLIC_CHECK_RTOL = 1e-6
+
+
+def _symmetry(model: mujoco.MjModel) -> tuple[Cyclic | None, str]:
+    """The cyclic symmetry of ``model`` on all its DOFs (drive included), or None and why."""
+    names = _dof_names(model, np.arange(model.nv))
+    cyc, why = cyclic_layout(names)
+    if cyc is None:
+        return None, why
+    why = model_asymmetry(model)
+    return (None, why) if why else (cyc, "")
+
+
+def _restrict(cyc: Cyclic, keep: np.ndarray) -> Cyclic:
+    """``cyc`` (on all DOFs) on the retained DOFs ``keep``."""
+    pos = np.full(cyc.size, -1, dtype=int)
+    pos[keep] = np.arange(keep.size)
+    return Cyclic(pos[cyc.index], tuple((int(pos[x]), int(pos[y])) for x, y in cyc.pairs),
+                  int(keep.size), cyc.sign)
+
+
+_LAST_CHECK: dict[str, float] = {}
+
+
+def _cyclic_rows(cyc: Cyclic, keep: np.ndarray, rows_of: Any
+                 ) -> tuple[np.ndarray, Cyclic | None, str]:
+    """dG/dq rows of the DOFs ``keep``, blades 1 ... N-1 from blade 0's by the symmetry.
+
+    ``rows_of(dofs)`` differences the rows of ``dofs``. Blade k's root DOF
+    (and blade 1's tip) are differenced as well and must match blade 0's
+    turned by P^k, for one sense of turning; else every row is differenced
+    and the symmetry is dropped (with the reason).
+    """
+    index, n_b = cyc.index, cyc.n_blades
+    row_of = np.full(cyc.size, -1, dtype=int)
+    row_of[keep] = np.arange(keep.size)
+    others = set(int(i) for i in index[1:].ravel())
+    direct = np.array([j for j in keep if int(j) not in others], dtype=int)
+    out = np.zeros((keep.size, cyc.size))
+    out[row_of[direct]] = rows_of(direct)
+    checks = [(b, 0) for b in range(1, n_b)] + [(1, index.shape[1] - 1)]
+    measured = rows_of(np.array([index[b, j] for b, j in checks], dtype=int))
+    # Each entry dG_i/dq_j is measured against sqrt(|K_ii K_jj|), the
+    # diagonal stiffnesses (blade 0's for every blade): the stiff axial
+    # springs make a row's norm 1e9 times its lag-coupling entries, which
+    # must match too. The drive (struck later) is left out.
+    diag = np.zeros(cyc.size)
+    diag[direct] = np.abs(out[row_of[direct], direct])
+    for b in range(1, n_b):
+        diag[index[b]] = diag[index[0]]
+    outputs = np.zeros(cyc.size, dtype=bool)
+    outputs[keep] = True
+    diag = np.maximum(diag, 1e-300)
+    worst, chosen = np.inf, None
+    for sign in (1.0, -1.0):
+        c = cyc.with_sign(sign)
+        err = 0.0
+        for (b, j), row in zip(checks, measured, strict=True):
+            pred = c.shift_rows(out[row_of[index[0, j]]][None, :], b)[0]
+            scale = np.sqrt(diag * diag[index[b, j]])
+            err = max(err, float(np.max((np.abs(pred - row) / scale)[outputs])))
+        if err < worst:
+            worst, chosen = err, c
+    _LAST_CHECK["worst"] = worst
+    if chosen is None or worst > _CYCLIC_CHECK_RTOL:
+        rest = np.array(sorted(others), dtype=int)
+        out[row_of[rest]] = rows_of(rest)
+        return out, None, (f"blade 1's differenced rows differ from blade 0's turned by the "
+                           f"symmetry (relative {worst:.2g}): every DOF differenced")
+    src = out[row_of[index[0]]]
+    for b in range(1, n_b):
+        out[row_of[index[b]]] = chosen.shift_rows(src, b)
+    return out, chosen, ""
+
+
+def _cyclic_solve(model: mujoco.MjModel, data: mujoco.MjData, cyc: Cyclic, keep: np.ndarray,
+                  rhs: np.ndarray, out: np.ndarray) -> None:
+    """Rows of M^-1 ``rhs`` into ``out``: solved for all but blades 1 ... N-1, turned for those."""
+    row_of = np.full(cyc.size, -1, dtype=int)
+    row_of[keep] = np.arange(keep.size)
+    others = np.zeros(cyc.size, dtype=bool)
+    others[cyc.index[1:].ravel()] = True
+    direct = row_of[keep[~others[keep]]]
+    part = np.zeros((direct.size, cyc.size))
+    mujoco.mj_solveM(model, data, part, np.ascontiguousarray(rhs[direct]))
+    out[direct] = part
+    src = out[row_of[cyc.index[0]]]
+    for b in range(1, cyc.n_blades):
+        out[row_of[cyc.index[b]]] = cyc.shift_rows(src, b)
 
 
 def _residual_force(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
@@ -239,11 +363,12 @@ def linearise(
     model: mujoco.MjModel,
     eq: Equilibrium,
     *,
-    linearisation: str = "transition",
+    linearisation: str = "analytic_vel",
     eps: float = FD_EPS,
     dt: float = LINEARISE_DT,
     centered: bool = True,
     data: mujoco.MjData | None = None,
+    cyclic: bool | None = None,
 ) -> LinearSystem:
     """Linearise the model about ``eq`` with the rotor speed prescribed.
 
@@ -254,11 +379,11 @@ def linearise(
     eq : Equilibrium
         The spun-up equilibrium.
     linearisation : str
-        ``"transition"`` (``mjd_transitionFD``), ``"inverse"``
-        (``mjd_inverseFD``) or ``"analytic_vel"`` (analytic velocity
-        derivatives, centred differences of the forces in q only: about 3x
-        faster than ``"transition"`` on the 32-body blade, frequencies within
-        1e-8 of it; models with active constraints are refused).
+        ``"analytic_vel"`` (default: analytic velocity derivatives, centred
+        differences of the forces in q only: about 3x faster than
+        ``"transition"`` on the 32-body blade, frequencies within 1e-8 of it;
+        models with active constraints are refused), ``"transition"``
+        (``mjd_transitionFD``) or ``"inverse"`` (``mjd_inverseFD``).
     eps : float
         Finite-difference step [m or rad].
     centered : bool
@@ -275,6 +400,17 @@ def linearise(
     data : mujoco.MjData, optional
         Scratch data to reuse (overwritten); saves an allocation per call
         where many linearisations of one model are made (Floquet samples).
+    cyclic : bool, optional
+        Use the cyclic symmetry of a rotor of identical, evenly spaced blades
+        on an isotropic hub and support (:mod:`rotorsim.analysis.cyclic`).
+        None (default): where the model has it. ``analytic_vel`` then
+        differences only blade 0's, the hub's and the support's DOFs and
+        turns blade 0's rows into the others' (checked against differenced
+        rows of the other blades); every path records it in
+        :attr:`LinearSystem.cyclic`, so that the eigen-solvers work per nodal
+        diameter. False: the full linearisation, all DOFs differenced and no
+        symmetry recorded. True: as None, but a rotor without the symmetry is
+        an error.
 
     Returns
     -------
@@ -290,11 +426,16 @@ def linearise(
     keep = np.array([i for i in range(nv) if i != drive], dtype=int)
     springs = model.jnt_stiffness[model.dof_jntid[keep]].copy()
     names = _dof_names(model, keep)
-    common = dict(speed_hz=eq.speed_hz, dof_names=names, eps=eps,
-                  spring_stiffness=springs, fingerprint=eq.fingerprint)
+    common: dict[str, Any] = dict(speed_hz=eq.speed_hz, dof_names=names, eps=eps,
+                                  spring_stiffness=springs, fingerprint=eq.fingerprint)
+    if linearisation != "analytic_vel":
+        cyc, note = (None, "not asked for") if cyclic is False else _symmetry(model)
+        if cyclic is True and cyc is None:
+            raise ValueError(f"cyclic=True, but the rotor has no cyclic symmetry: {note}")
+        common.update(cyclic=None if cyc is None else _restrict(cyc, keep), cyclic_note=note)
     if linearisation == "analytic_vel":
         data = state_data(model, eq, data)
-        mats = _analytic_vel(model, data, eq, keep, eps, centered)
+        mats = _analytic_vel(model, data, eq, keep, eps, centered, cyclic)
         return LinearSystem(linearisation="analytic_vel", dt=0.0, transition=None, **mats,
                             **common)
     if linearisation == "inverse":

@@ -19,8 +19,11 @@ import dataclasses
 import math
 
 import numpy as np
+import scipy.linalg
 
+from rotorsim.analysis.cyclic import split_blocks
 from rotorsim.analysis.linearise import LinearSystem
+from rotorsim.blas import one_blas_thread
 from rotorsim.build.names import parse_dof
 from rotorsim.common.eigsolve import (
     DENSE_LIMIT,
@@ -29,6 +32,7 @@ from rotorsim.common.eigsolve import (
     gyroscopic,
     is_oscillatory,
     lowest_modes,
+    rightmost,
 )
 from rotorsim.common.labels import (
     KINDS,
@@ -50,6 +54,7 @@ __all__ = [
     "eigen",
     "label_eigenpairs",
     "modes",
+    "rightmost_eigenvalues",
 ]
 
 
@@ -237,10 +242,96 @@ def eigen(lin: LinearSystem, n_want: int, eigen_method: str = "exact") -> EigenS
     if eigen_method != "exact":
         raise ValueError(f"eigen_method must be 'exact' or 'log', got {eigen_method!r}")
     state = lin.state_matrix()
+    blocks = _blocks(lin, state)
+    if blocks is not None:
+        return _block_eigen(blocks, n_want)
     conservative = None
     if 2 * lin.n_dof <= DENSE_LIMIT:
         conservative = gyroscopic(lin.mass, state, lin.n_dof, n_want)
     return lowest_modes(state, lin.n_dof, n_want, conservative=conservative)
+
+
+def _blocks(lin: LinearSystem, state: np.ndarray) -> list | None:
+    """The per-nodal-diameter systems of ``lin`` where it has cyclic symmetry, else None."""
+    if lin.cyclic is None:
+        return None
+    n = lin.n_dof
+    blocks, _ = split_blocks(lin.cyclic, lin.mass, state[n:, :n], state[n:, n:])
+    return blocks
+
+
+def _cyclic_note(blocks: list) -> str:
+    sizes = ", ".join(f"K={b.k}: {b.basis.shape[1]}" for b in blocks)
+    return f"cyclic symmetry: solved per nodal diameter (DOFs {sizes})"
+
+
+def _upper(lam: np.ndarray, vec: np.ndarray | None, complex_block: bool
+           ) -> tuple[np.ndarray, np.ndarray | None]:
+    """A complex block's eigenpairs as modes of the real system.
+
+    Each eigenpair of block K is one of the rotor's; its conjugate belongs to
+    N - K. Those with Im < 0 are taken as their conjugates (modes of N - K
+    with Im > 0); real ones (a free hub's rigid translation, overdamped
+    roots) stand for two real modes, K's and N - K's, so they are kept with
+    their conjugate vectors as well.
+    """
+    if not complex_block:
+        return lam, vec
+    real = ~is_oscillatory(lam) & ~is_oscillatory(lam.conj())
+    flip = (lam.imag < 0) & ~real
+    out = np.concatenate([np.where(flip, lam.conj(), lam), lam[real]])
+    if vec is None:
+        return out, None
+    vec = np.where(flip[None, :], vec.conj(), vec)
+    return out, np.hstack([vec, vec[:, real].conj()])
+
+
+def _block_eigen(blocks: list, n_want: int) -> EigenSolution:
+    """Lowest modes of each nodal diameter's system, in the full DOFs, merged."""
+    lams, vecs, notes, solvers = [], [], [_cyclic_note(blocks)], set()
+    below = float("inf")
+    for b in blocks:
+        m = b.basis.shape[1]
+        cons = gyroscopic(b.mass, b.state, m, n_want) if 2 * m <= DENSE_LIMIT else None
+        sol = lowest_modes(b.state, m, n_want, conservative=cons)
+        lam, vec = _upper(sol.eigenvalues, np.asarray(b.basis @ sol.vectors), b.complex)
+        lams.append(lam)
+        vecs.append(vec)
+        # Each block is complete below its own bound; the union below the least.
+        below = min(below, sol.complete_below)
+        notes += [f"K={b.k}: {x}" for x in sol.notes]
+        solvers.add(sol.solver)
+    solver = solvers.pop() if len(solvers) == 1 else "dense"
+    return EigenSolution(np.concatenate(lams), np.hstack(vecs), solver, below, tuple(notes))
+
+
+def rightmost_eigenvalues(lin: LinearSystem, count: int = 1) -> np.ndarray:
+    """The ``count`` rightmost eigenvalues [1/s] of ``lin`` (Im >= 0), from the whole spectrum.
+
+    Per nodal diameter where ``lin`` has cyclic symmetry (the union of each
+    block's ``count`` rightmost holds the system's), else from the whole
+    state matrix (:func:`rotorsim.common.eigsolve.rightmost`).
+    """
+    state = lin.state_matrix()
+    blocks = _blocks(lin, state)
+    if blocks is None:
+        return rightmost(state, lin.n_dof, count).eigenvalues
+    parts = []
+    for b in blocks:
+        if b.complex:
+            with one_blas_thread():
+                lam = scipy.linalg.eigvals(b.state, check_finite=False)
+            parts.append(_upper(lam, None, True)[0])
+        else:
+            parts.append(rightmost(b.state, b.basis.shape[1], count).eigenvalues)
+    lam = np.concatenate(parts)
+    order = np.lexsort((lam.imag, -lam.real))
+    return lam[order][:count]
+
+
+def _quadratic(vec: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """Re(v^H X v) of each row v of ``vec`` (a matrix product, not a 3-operand einsum)."""
+    return ((vec.conj() @ matrix) * vec).sum(axis=1).real
 
 
 def label_eigenpairs(lin: LinearSystem, lam: np.ndarray, vec: np.ndarray, *,
@@ -312,15 +403,14 @@ def label_eigenpairs(lin: LinearSystem, lam: np.ndarray, vec: np.ndarray, *,
     hub_kinetic = None
     if hub.any():
         m = lin.mass
-        t_all = np.einsum("md,de,me->m", vec.conj(), m, vec).real
-        t_hub = np.einsum("md,de,me->m", vec[:, hub].conj(), m[np.ix_(hub, hub)], vec[:, hub]).real
+        t_all = _quadratic(vec, m)
+        t_hub = _quadratic(vec[:, hub], m[np.ix_(hub, hub)])
         hub_kinetic = t_hub / np.where(t_all > 0, t_all, 1.0)
     extra: dict = {}
     if support.any():
         m = lin.mass
-        t_all = np.einsum("md,de,me->m", vec.conj(), m, vec).real
-        t_sup = np.einsum("md,de,me->m", vec[:, support].conj(), m[np.ix_(support, support)],
-                          vec[:, support]).real
+        t_all = _quadratic(vec, m)
+        t_sup = _quadratic(vec[:, support], m[np.ix_(support, support)])
         axes = [parse_dof(n).axis for n, s in zip(lin.dof_names, support, strict=True) if s]
         extra = {"support_kinetic": t_sup / np.where(t_all > 0, t_all, 1.0),
                  "support_axes": [axes[int(np.argmax(e))] for e in energy[:, support]]}

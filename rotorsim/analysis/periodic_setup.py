@@ -130,7 +130,7 @@ def linearise_at(model: mujoco.MjModel, eq: Equilibrium, psi: float, *,
     if float(np.max(np.abs(acc), initial=0.0)) > 10.0 * EQ_TOL:
         raise AnalysisError(f"at {eq.speed_hz:g} Hz the equilibrium moves with the azimuth "
                             "(rotor unbalanced): its periodic steady state is not implemented")
-    return linearise(model, posed, data=data)
+    return linearise(model, posed, linearisation="transition", data=data)
 
 
 def setup(model: mujoco.MjModel, speed_hz: float, *, qpos_guess: np.ndarray | None = None
@@ -146,7 +146,7 @@ def setup(model: mujoco.MjModel, speed_hz: float, *, qpos_guess: np.ndarray | No
         implemented; nothing is reported for it.
     """
     eq = equilibrium(model, speed_hz, qpos_guess=qpos_guess)
-    lin = linearise(model, eq)
+    lin = linearise(model, eq, linearisation="transition")
     frames = rotor_frames(model, eq, lin.dof_names)
     keep = np.array([i for i in range(model.nv) if i != drive_dof(model)])
     disp = eq.qpos[keep][list(frames.support)] if frames.support else np.zeros(0)

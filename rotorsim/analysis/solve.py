@@ -20,7 +20,7 @@ def mbs_modes(
     speed_hz: float,
     *,
     n_modes: int = 20,
-    linearisation: str = "transition",
+    linearisation: str | None = None,
     eps: float = FD_EPS,
     dt: float = LINEARISE_DT,
     eigen_method: str = "exact",
@@ -46,8 +46,11 @@ def mbs_modes(
         Rotor speed n [Hz].
     n_modes : int
         Number of lowest modes returned.
-    linearisation : str
-        ``"transition"`` or ``"inverse"`` (see :func:`rotorsim.analysis.linearise`).
+    linearisation : str, optional
+        ``"analytic_vel"``, ``"transition"`` or ``"inverse"`` (see
+        :func:`rotorsim.analysis.linearise`); None (default): ``"transition"``
+        for a rotor on a support (its periodic analyses are validated on
+        that path) and for ``eigen_method="log"``, else ``"analytic_vel"``.
     eps : float
         Finite-difference step [m or rad].
     dt : float
@@ -65,7 +68,7 @@ def mbs_modes(
     from rotorsim.analysis import periodic
 
     if periodic.has_support(model):
-        if linearisation != "transition" or eigen_method != "exact":
+        if linearisation not in (None, "transition") or eigen_method != "exact":
             raise ValueError("a rotor on a support is analysed with the transition path and "
                              "the exact recovery only (linearisation='transition', "
                              "eigen_method='exact')")
@@ -77,5 +80,8 @@ def mbs_modes(
         raise ValueError("frame='fixed' and the multiblade and Floquet analyses need a rotor on "
                          "a fixed-frame support; this one has none")
     eq = equilibrium(model, speed_hz)
+    if linearisation is None:
+        # log(z)/dt needs the Euler step's transition matrix.
+        linearisation = "transition" if eigen_method == "log" else "analytic_vel"
     return modes(linearise(model, eq, linearisation=linearisation, eps=eps, dt=dt), n_modes=n_modes,
                  eigen_method=eigen_method)

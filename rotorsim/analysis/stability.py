@@ -19,10 +19,10 @@ import numpy as np
 
 from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import LinearSystem, linearise
-from rotorsim.analysis.modal import BLADES_DIFFER, modes
+from rotorsim.analysis.modal import BLADES_DIFFER, modes, rightmost_eigenvalues
 from rotorsim.blas import one_blas_thread
 from rotorsim.build.rotor import Rotor, RotorLike, model_of, spec_of
-from rotorsim.common.eigsolve import GROWTH_THRESHOLD, rightmost
+from rotorsim.common.eigsolve import GROWTH_THRESHOLD
 from rotorsim.common.modes import Modes, describe_label
 from rotorsim.common.search import bisect_change, flagged_runs, golden_max
 from rotorsim.errors import AnalysisError
@@ -174,7 +174,7 @@ def max_growth(m: Modes) -> float:
 
 def least_stable(lin: LinearSystem) -> complex:
     """The rightmost eigenvalue [1/s] of the whole linearised system (Im >= 0)."""
-    return complex(rightmost(lin.state_matrix(), lin.n_dof, 1).eigenvalues[0])
+    return complex(rightmost_eigenvalues(lin, 1)[0])
 
 
 def _mode_name(lin: LinearSystem, n_modes: int, lam: complex | None = None,

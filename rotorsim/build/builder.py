@@ -25,6 +25,7 @@ from __future__ import annotations
 import hashlib
 import itertools
 import math
+import re
 
 import mujoco
 import numpy as np
@@ -342,13 +343,8 @@ def build_spec(rotor: RotorSpec, *, drive_armature: float | None = None) -> mujo
     distinct, which = _distinct(rotor)
     specs = [_blade_spec(b) for b in distinct]
     for k in range(rotor.n_blades):
-        psi = 2.0 * math.pi * k / rotor.n_blades
-        e = distinct[which[k]].root_offset
-        frame = parent.add_frame(
-            name=f"blade{k}",
-            pos=[e * math.cos(psi), e * math.sin(psi), height],
-            quat=[math.cos(psi / 2.0), 0.0, 0.0, math.sin(psi / 2.0)],
-        )
+        pos, quat = blade_frame(rotor, k)
+        frame = parent.add_frame(name=f"blade{k}", pos=pos, quat=quat)
         spec.attach(specs[which[k]].copy(), prefix=names.blade_prefix(k), frame=frame)
     return spec
 
@@ -363,11 +359,54 @@ def build_model(rotor: RotorSpec, **kwargs: float) -> mujoco.MjModel:
     return mujoco.MjModel.from_xml_string(to_xml(rotor, **kwargs))
 
 
+def _turn(k: int, n: int, half: bool = False) -> tuple[float, float]:
+    """cos and sin of 2 pi k / n (of pi k / n with ``half``), exact at quarter turns."""
+    num, den = (k, 2 * n) if half else (k, n)
+    if (4 * num) % den == 0:
+        quarter = (4 * num // den) % 4
+        return ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))[quarter]
+    angle = 2.0 * math.pi * num / den
+    return math.cos(angle), math.sin(angle)
+
+
+def blade_frame(rotor: RotorSpec, k: int) -> tuple[list[float], list[float]]:
+    """Position [m] and quaternion of blade k's frame: azimuth 2 pi k / N, root offset, height."""
+    e = rotor.blade_at(k).root_offset
+    height = rotor.hub.shaft_offset if rotor.hub is not None else 0.0
+    c, s = _turn(k, rotor.n_blades)
+    ch, sh = _turn(k, rotor.n_blades, half=True)
+    return [e * c, e * s, height], [ch, 0.0, 0.0, sh]
+
+
+def _number(value: float) -> str:
+    """Shortest text that reads back as exactly ``value`` ("0", "2", "0.8660254037844386")."""
+    text = repr(float(value) + 0.0)
+    return text[:-2] if text.endswith(".0") else text
+
+
 def to_xml(rotor: RotorSpec, **kwargs: float) -> str:
-    """The rotor's MJCF text, byte-identical for identical inputs."""
+    """The rotor's MJCF text, byte-identical for identical inputs.
+
+    MuJoCo writes 6 significant digits; the blades' frames are rewritten in
+    full precision, so that N blades are evenly spaced to round-off (with 6
+    digits blade 1 of a 3-blade rotor sits 4e-7 rad off 120 deg, which
+    breaks the cyclic symmetry: the equilibrium's hub moves off-centre by
+    1.4e-6 m and near-degenerate modes move by up to 3e-4).
+    """
     spec = build_spec(rotor, **kwargs)
     spec.compile()
-    return spec.to_xml()
+    text = spec.to_xml()
+    for k in range(rotor.n_blades):
+        pos, quat = blade_frame(rotor, k)
+        attrs = f'name="blade{k}"'
+        if any(pos):
+            attrs += f' pos="{" ".join(_number(v) for v in pos)}"'
+        if quat != [1.0, 0.0, 0.0, 0.0]:
+            attrs += f' quat="{" ".join(_number(v) for v in quat)}"'
+        text, count = re.subn(rf'<frame name="blade{k}"[^>]*>', f"<frame {attrs}>", text, count=1)
+        if count != 1:
+            raise RuntimeError(f"blade{k}'s frame not found in the MJCF")
+    return text
 
 
 def fingerprint(model: mujoco.MjModel) -> str:

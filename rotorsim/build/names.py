@@ -40,6 +40,7 @@ joint as kind ``support`` with its ``axis``.
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass
 
@@ -139,6 +140,9 @@ class DofName:
     hinge: bool = False
 
 
+# Cached: labelling parses every DOF name of a model once per mode set, and
+# the result is a frozen value of the string alone.
+@functools.lru_cache(maxsize=65536)
 def parse_dof(name: str) -> DofName:
     """Parse a joint name of the scheme; ``ValueError`` for any other name."""
     if name == DRIVE_JOINT:

@@ -195,7 +195,8 @@ def cmd_modes(args: argparse.Namespace) -> int:
             disc = f"{pair[0]} and {pair[1]} bodies, Richardson-extrapolated"
         print(f"{rotor.name}: {rotor.n_blades} blade(s) x {disc}, "
               f"n = {args.speed:g} Hz, method {args.method}"
-              + (f" ({args.linearisation})" if args.method == "mbs" else ""))
+              + (f" ({getattr(result, 'method', None) or args.linearisation or 'transition'})"
+                 if args.method == "mbs" else ""))
         print(result.table())
     for w in getattr(result, "warnings", lambda: [])():
         print(f"rotorsim: warning: {w}", file=sys.stderr)
@@ -382,9 +383,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--elements", type=count("--elements"), default=32,
                    help="FE elements per blade (--method fe, default 32)")
     p.add_argument("--linearisation", choices=["transition", "inverse", "analytic_vel"],
-                   default="transition",
-                   help="MuJoCo FD path for --method mbs (default transition; analytic_vel: "
-                        "analytic velocity terms, position differences only, 3-10x cheaper)")
+                   default=None,
+                   help="MuJoCo FD path for --method mbs (default analytic_vel: analytic "
+                        "velocity terms, position differences only, 3-10x cheaper than "
+                        "transition; a rotor on a support: transition)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.add_argument("--plot", metavar="FILE.png", help="bar chart of the frequencies")
     p.add_argument("--shape", type=count("--shape"), metavar="I",

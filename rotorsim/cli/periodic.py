@@ -49,7 +49,7 @@ def modes_command(args: argparse.Namespace, rotor: RotorSpec, error: type[Except
         if getattr(args, opt, None):
             raise error(f"--{opt.replace('_', '-')} is not available for a rotor on a support "
                         "(its modes are periodic, not one shape)")
-    if args.linearisation != "transition":
+    if args.linearisation not in (None, "transition"):
         raise error("a rotor on a support is linearised on the transition path only "
                     "(--linearisation transition)")
     res = periodic_modes(build_model(rotor), args.speed, analysis=args.analysis,

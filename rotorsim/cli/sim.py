@@ -41,27 +41,46 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     from rotorsim.sim.simulate import simulate
 
     rotor = rotor_from_args(args)
+    model = sim_model_from_args(args)
     out = Path(args.out) if args.out else Path("logs") / f"{rotor.name}-{args.speed:g}hz.mcap"
     try:
         res = simulate(rotor, args.speed, args.duration, spinup_s=args.spinup, hold_s=args.hold,
                        perturb=args.perturb, dt=args.dt, integrator=args.integrator,
                        log_every=args.log_every, max_hub_m=args.max_hub,
                        max_angle_rad=args.max_angle, start=args.start, out=out,
-                       progress=not args.quiet)
+                       progress=not args.quiet, model=model, linear=not args.no_linear)
     except OSError as exc:  # the only file simulate writes is the log
         raise ValueError(output_error(out, exc)) from None
+    disc, lin = res.discretisation, res.linear
+    assert disc is not None and lin is not None
     summary = {"status": res.status, "reason": res.reason, "log": str(out), "steps": res.steps,
                "dt_s": res.dt, "integrator": res.integrator, "samples": int(res.time.size),
                "end_time_s": float(res.time[-1]), "wall_s": res.wall_s,
-               "sim_s_per_wall_s": res.sim_per_wall}
+               "sim_s_per_wall_s": res.sim_per_wall, "discretisation": disc.to_dict(),
+               **lin.to_dict()}
     if args.json:
-        print(json.dumps(summary, indent=1))
+        print(json.dumps(summary, indent=1, allow_nan=False))
     else:
         print(f"{rotor.name} at {args.speed:g} Hz: {res.status}"
               + (f" ({res.reason})" if res.reason else "")
               + f"; {res.steps} steps of {res.dt:.4g} s ({res.integrator}), "
                 f"{res.sim_per_wall:.3g} sim-s/s; log {out}")
+        print(f"model {disc.describe()}; linear growth "
+              + (f"{lin.rate_per_s:.5g} 1/s" if lin.ok else f"{lin.status} ({lin.note})"))
     return 130 if res.status == "interrupted" else 0
+
+
+def sim_model_from_args(args: argparse.Namespace) -> str:
+    """``--model``; by default ``full`` when ``--bodies`` or ``--dofs`` is given, else ``reduced``.
+
+    Explicit ``--bodies`` / ``--dofs`` choose the discretisation themselves,
+    so they override the reduced default; ``--model reduced`` with them
+    applies the reduction rule to the rotor they give.
+    """
+    if args.model is not None:
+        return str(args.model)
+    return "full" if (getattr(args, "bodies", None) or getattr(args, "dofs", None)) \
+        else "reduced"
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
@@ -101,6 +120,10 @@ def cmd_replay(args: argparse.Namespace) -> int:
                   f"{t1:.4g} s (rms log residual {res.fit.rms_log_residual:.3g})")
         else:
             print(f"growth rate not fitted: {res.fit.note}")
+        lin = res.linear
+        print("linear growth rate of the simulated model "
+              + (f"{lin.rate_per_s:.5g} 1/s" if lin.ok else f"unknown: {lin.status} "
+                 f"({lin.note})"))
         for name in ("plot", "video"):
             if getattr(args, name):
                 print(f"wrote {getattr(args, name)}")
@@ -156,6 +179,13 @@ def register(sub: Any) -> None:
     p.add_argument("--integrator", choices=["rk4", "euler", "implicit", "implicitfast"],
                    default="rk4", help="MuJoCo integrator (default rk4)")
     add_model_options(p)
+    p.add_argument("--model", choices=["reduced", "full"],
+                   help="reduced: the default chain for time simulation where it is valid "
+                        "(rotor4-soft: 20 lag bodies per blade, RK4 at 1 / omega_max); full: "
+                        "the case as described (default: full with --bodies/--dofs, else "
+                        "reduced; docs/simulation.md)")
+    p.add_argument("--no-linear", action="store_true",
+                   help="do not compute the linear growth rate of the simulated model")
     p.add_argument("--log-every", type=count("--log-every"), metavar="N",
                    help="steps between logged samples (default: about 20 ms)")
     p.add_argument("--max-hub", type=number("--max-hub", sign="positive"), default=1.0,

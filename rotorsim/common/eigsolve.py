@@ -239,27 +239,45 @@ def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int
     not noise). Returns None for any other system (damped, circulatory,
     indefinite K: gyroscopically stabilised or unstable), which then takes
     the general path.
+
+    A complex system (one nodal diameter of a cyclic rotor: M and K
+    Hermitian, G skew-Hermitian) has no conjugate pairs: its pencil has n
+    negative and n positive omega (K definite keeps every one off 0), and
+    the ``n_want`` + 10 nearest 0 on each side are returned, the negative
+    ones as lambda = i omega with Im < 0.
     """
     stiff = -mass @ state[n:, :n]
     damp = -mass @ state[n:, n:]
     scale_c = np.linalg.norm(damp)
-    if scale_c > 0 and np.linalg.norm(damp + damp.T) > _SYM_TOL_C * scale_c:
+    if scale_c > 0 and np.linalg.norm(damp + damp.conj().T) > _SYM_TOL_C * scale_c:
         return None
-    if np.linalg.norm(stiff - stiff.T) > _SYM_TOL_K * np.linalg.norm(stiff):
+    if np.linalg.norm(stiff - stiff.conj().T) > _SYM_TOL_K * np.linalg.norm(stiff):
         return None
-    k_sym = 0.5 * (stiff + stiff.T)
+    k_sym = 0.5 * (stiff + stiff.conj().T)
     try:
-        np.linalg.cholesky(k_sym)
+        l_k = np.linalg.cholesky(k_sym)
+        l_m = np.linalg.cholesky(0.5 * (mass + mass.conj().T))
     except np.linalg.LinAlgError:
         return None
-    g = 0.5 * (damp - damp.T)
-    zero = np.zeros((n, n))
-    a = np.block([[g, k_sym], [-k_sym, zero]])
-    b = np.block([[0.5 * (mass + mass.T), zero], [zero, k_sym]])
+    g = 0.5 * (damp - damp.conj().T)
+    # The standard form of the pencil with B = L L^H, L = diag(Lm, Lk):
+    # L^-1 (i A) L^-H = i [[Lm^-1 G Lm^-H, F], [-F^H, 0]], F = Lm^-1 Lk, found
+    # by triangular solves only; a third faster than the generalised solver
+    # (LAPACK's gvx) on the 32-body blade, eigenvalues within 3e-13 of it.
+    solve = scipy.linalg.solve_triangular
+    g_t = solve(l_m, solve(l_m, g, lower=True).conj().T, lower=True).conj().T
+    f_t = solve(l_m, l_k, lower=True)
+    std = np.block([[g_t, f_t], [-f_t.conj().T, np.zeros((n, n))]])
     k = min(n_want + 10, n)
+    lo = n - k if np.iscomplexobj(std) else n
     with one_blas_thread():
-        omega, vec = scipy.linalg.eigh(1j * a, b, subset_by_index=[n, n + k - 1],
-                                       driver="gvx", check_finite=False)
-    # Only the lowest k of the whole spectrum: complete below the next one.
-    return EigenSolution(1j * omega, vec[n:], "hermitian", float(omega[-1]) if k < n else
-                         float("inf"))
+        omega, vec = scipy.linalg.eigh(1j * std, subset_by_index=[lo, n + k - 1],
+                                       driver="evr", check_finite=False)
+    # Back to the pencil's vectors x = L^-H y; their position part is Lk^-H y2.
+    vec = solve(l_k.conj().T, vec[n:], lower=False)
+    # Only the k nearest 0 (on each side) of the whole spectrum: complete
+    # inside the nearest one left out.
+    bound = float(omega[-1]) if lo == n else float(min(-omega[0], omega[-1]))
+    if k >= n:
+        bound = float("inf")
+    return EigenSolution(1j * omega, vec, "hermitian", bound)

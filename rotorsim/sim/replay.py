@@ -15,6 +15,7 @@ in the fixed frame (:attr:`ReplayResult.fit_signal` says which).
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,6 +24,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from rotorsim.sim.lineargrowth import LinearGrowth
 from rotorsim.sim.log import LogData, read_log
 from rotorsim.sim.video import find_ffmpeg, iter_frames, render_frames, write_video
 from rotorsim.sim.views import TrajectoryViews
@@ -209,6 +211,20 @@ class ReplayResult(TrajectoryViews):
         return self.fit.rate_per_s
 
     @property
+    def linear(self) -> LinearGrowth:
+        """The linear growth rate of the simulated model, from the log (``absent`` if none)."""
+        return LinearGrowth.from_metadata(self.run)
+
+    @property
+    def discretisation(self) -> dict[str, Any] | None:
+        """The ``sim_discretisation`` metadata (bodies, DOFs, rule), None in older logs."""
+        try:
+            out = json.loads(self.run["sim_discretisation"])
+        except (KeyError, ValueError):
+            return None
+        return out if isinstance(out, dict) else None
+
+    @property
     def fit_window_s(self) -> tuple[float, float]:
         """The fitted window (t0, t1) [s]."""
         return self.fit.window_s
@@ -255,8 +271,16 @@ class ReplayResult(TrajectoryViews):
 
         No NaN: without a fit the rate and residual are None and
         ``fit_reason`` says why; ``fit_warnings`` as :meth:`fit_warnings`.
+        The linear growth rate of the simulated model (:attr:`linear`) is in
+        the ``linear_*`` fields (None without a number, the status and note
+        say why), ``growth_rate_relative_to_linear`` is fitted / linear - 1
+        (None unless both exist), and ``sim_model`` / ``discretisation`` say
+        which model was simulated.
         """
         rate = self.growth_rate_per_s
+        lin = self.linear
+        rel = (rate / lin.rate_per_s - 1.0 if lin.ok and lin.rate_per_s and math.isfinite(rate)
+               else None)
         return {
             "growth_rate_per_s": rate if math.isfinite(rate) else None,
             "fit_reason": self.fit.note or None,
@@ -272,6 +296,10 @@ class ReplayResult(TrajectoryViews):
             "samples": int(self.time.size),
             "fit_rms_log_residual": (self.fit.rms_log_residual
                                      if math.isfinite(self.fit.rms_log_residual) else None),
+            **lin.to_dict(),
+            "growth_rate_relative_to_linear": rel,
+            "sim_model": self.run.get("sim_model"),
+            "discretisation": self.discretisation,
         }
 
     def plot(self, ax: Any = None) -> tuple[Any, Any]:

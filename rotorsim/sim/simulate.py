@@ -30,7 +30,7 @@ import json
 import math
 import platform
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
@@ -41,6 +41,8 @@ from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.build import fingerprint, omega_max_estimate, sim_timestep, to_xml
 from rotorsim.build.rotor import Rotor, RotorLike, spec_of
 from rotorsim.progress import ProgressBar
+from rotorsim.sim.discretisation import SIM_MODELS, SimDiscretisation, sim_discretisation
+from rotorsim.sim.lineargrowth import LinearGrowth, linear_growth, skipped
 from rotorsim.sim.log import DEFAULT_CHUNK_SIZE, LOG_FORMAT, LogWriter
 from rotorsim.sim.logschema import scene_entities
 from rotorsim.sim.perturb import Kick, Perturbation, prepare_kick
@@ -49,7 +51,8 @@ from rotorsim.sim.views import TrajectoryViews
 from rotorsim.spec import RotorSpec
 from rotorsim.spec_toml import dumps_toml
 
-__all__ = ["INTEGRATORS", "STARTS", "Perturbation", "SimResult", "TrajectoryViews", "simulate"]
+__all__ = ["INTEGRATORS", "SIM_MODELS", "STARTS", "Perturbation", "SimResult", "TrajectoryViews",
+           "simulate"]
 
 #: Integrators by name, and the largest dt * omega_max_estimate(rotor) accepted.
 #: The limits of the test equation (Euler 2, RK4 2.8) scaled by 0.6: the
@@ -65,10 +68,7 @@ INTEGRATORS: dict[str, tuple[mujoco.mjtIntegrator, float]] = {
 STARTS: tuple[str, ...] = ("rest", "equilibrium")
 #: Default interval between logged samples [s] (rounded to whole steps).
 LOG_INTERVAL = 0.02
-# 50 Hz: 12-25 samples per period of the ground-resonance whirl (2-4 Hz); a
-# logged sample costs about 0.2 ms (bench/bench_log.py): about 10 % of the
-# 2 ms of simulation between samples of the 4 x 4 flap + lag model, 2 % of
-# the 14 ms of the 4 x 8 one.
+# 50 Hz: 12-25 samples per whirl period (2-4 Hz); costs: bench/bench_log.py.
 #: Highest rate [Hz] of ``/tf`` messages by default.
 TF_RATE = 25.0
 
@@ -124,6 +124,10 @@ class SimResult(TrajectoryViews):
         included [s] (not logged).
     log_path : pathlib.Path or None
         The MCAP log, if one was written.
+    discretisation : SimDiscretisation or None
+        The model integrated and why (:func:`rotorsim.sim.discretisation.sim_discretisation`).
+    linear : LinearGrowth or None
+        The least stable linear mode of that model at ``speed_hz``.
     """
 
     case: str
@@ -144,6 +148,8 @@ class SimResult(TrajectoryViews):
     steps: int
     wall_s: float
     log_path: Path | None
+    discretisation: SimDiscretisation | None = None
+    linear: LinearGrowth | None = None
 
     @property
     def sim_per_wall(self) -> float:
@@ -259,7 +265,7 @@ def _plan(rotor: RotorSpec, speed_hz: float, duration_s: float, spinup_s: float,
 
 
 def _run_metadata(rotor: RotorSpec, plan: _Plan, model: mujoco.MjModel,
-                  probe: Probe) -> dict[str, str]:
+                  probe: Probe, extra: dict[str, str] | None = None) -> dict[str, str]:
     """The log's ``run`` metadata record (``docs/log-format.md``): all text, in this order."""
     return {
         "format": LOG_FORMAT, "case": rotor.name, "spec_toml": dumps_toml(rotor),
@@ -276,6 +282,7 @@ def _run_metadata(rotor: RotorSpec, plan: _Plan, model: mujoco.MjModel,
         "max_angle_rad": repr(plan.max_angle_rad), "n_blades": str(rotor.n_blades),
         "joint_names": json.dumps(probe.names), "start": plan.start,
         "governor": "drive servo target: smootherstep 0 -> omega over spinup_s",
+        **(extra or {}),
     }
 
 
@@ -463,9 +470,9 @@ class _Run:
 
 
 def _open_log(path: Path, rotor: RotorSpec, plan: _Plan, xml: str, model: mujoco.MjModel,
-              probe: Probe, chunk_size: int) -> LogWriter:
-    return LogWriter(path, run_metadata=_run_metadata(rotor, plan, model, probe), mjcf=xml,
-                     joint_names=probe.names, hub_joints=probe.hub_joints,
+              probe: Probe, chunk_size: int, extra: dict[str, str] | None = None) -> LogWriter:
+    return LogWriter(path, run_metadata=_run_metadata(rotor, plan, model, probe, extra),
+                     mjcf=xml, joint_names=probe.names, hub_joints=probe.hub_joints,
                      support_joints=probe.support_joints,
                      drive_index=probe.drive, n_blades=rotor.n_blades, frames=probe.frames,
                      chunk_size=chunk_size,
@@ -490,14 +497,16 @@ def simulate(
     out: str | Path | None = None,
     chunk_size: int = DEFAULT_CHUNK_SIZE,
     progress: bool = False,
+    model: str = "reduced",
+    linear: bool = True,
 ) -> SimResult:
     """Simulate a spin-up, a hold at speed, a perturbation and the free response.
 
     Parameters
     ----------
     rotor : Rotor or RotorSpec
-        The rotor; the model is compiled from ``to_xml(rotor)`` (the text
-        attached to the log).
+        The rotor; the model is compiled from ``to_xml`` of the rotor that
+        ``model`` selects (the text attached to the log).
     speed_hz : float
         Target rotor speed n [Hz].
     duration_s : float
@@ -510,7 +519,8 @@ def simulate(
     perturb : str or Perturbation
         See :class:`Perturbation` (default ``"hub:10"``: 10 N s along x).
     dt : float, optional
-        Time step [s]; default ``sim_timestep(rotor)`` = 0.5 / omega_max.
+        Time step [s]; default ``sim_timestep(rotor)`` = 0.5 / omega_max,
+        1.0 / omega_max for a reduced chain integrated by RK4.
     integrator : str
         ``"rk4"`` (default), ``"euler"``, ``"implicit"`` or ``"implicitfast"``;
         see ``docs/simulation.md`` for why RK4: semi-implicit Euler adds a
@@ -536,6 +546,15 @@ def simulate(
         Uncompressed MCAP chunk size [bytes].
     progress : bool
         Draw a progress bar on stderr.
+    model : str
+        ``"reduced"`` (default): the reduced chain of
+        :func:`rotorsim.sim.discretisation.sim_discretisation` where it is
+        valid (rotor4-soft: 20 lag bodies per blade instead of 32 with four
+        DOFs), the rotor as given otherwise; ``"full"``: the rotor as given.
+    linear : bool
+        Compute the linear growth rate of the simulated model at
+        ``speed_hz`` (:func:`rotorsim.sim.lineargrowth.linear_growth`) and
+        log it (default True).
 
     Returns
     -------
@@ -546,27 +565,35 @@ def simulate(
     ValueError
         For bad numbers, a perturbation after the end of the run or one the
         rotor cannot take, a step beyond the integrator's stability limit,
-        or an unknown integrator.
+        an unknown integrator or model.
     """
     given = rotor
-    rotor = spec_of(given)
+    disc = sim_discretisation(spec_of(given), model)
+    rotor = disc.rotor
+    if dt is None and disc.reduced and integrator == "rk4":
+        dt = disc.dt_s
     plan = _plan(rotor, speed_hz, duration_s, spinup_s, hold_s, perturb, dt, integrator,
                  log_every, tf_every, max_hub_m, max_angle_rad, start)
     # A model of its own: the run changes its timestep and integrator.
-    xml = given.xml if isinstance(given, Rotor) else to_xml(rotor)
-    model = mujoco.MjModel.from_xml_string(xml)
-    model.opt.timestep = plan.dt
-    model.opt.integrator = plan.mj_integrator
-    probe = Probe(model, rotor)
+    xml = given.xml if isinstance(given, Rotor) and not disc.reduced else to_xml(rotor)
+    mjm = mujoco.MjModel.from_xml_string(xml)
+    mjm.opt.timestep, mjm.opt.integrator = plan.dt, plan.mj_integrator
+    probe = Probe(mjm, rotor)
     kick = prepare_kick(plan.perturbation, rotor, probe.names, probe.node, plan.n_pert,
                         plan.dt)
-    # Before the log is opened: a speed without an equilibrium leaves no file.
-    eq = equilibrium(model, plan.speed_hz) if plan.start == "equilibrium" else None
+    # Before the log opens: a speed without an equilibrium leaves no file.
+    eq = equilibrium(mjm, plan.speed_hz) if plan.start == "equilibrium" else None
+    # Compiled afresh from the same MJCF: the analysis never touches the run's model.
+    lin = linear_growth(mujoco.MjModel.from_xml_string(xml), plan.speed_hz) if linear else \
+        skipped(plan.speed_hz)
+    extra = {"sim_model": disc.model, "sim_discretisation": json.dumps(disc.to_dict()),
+             **lin.metadata()}
     log_path = Path(out) if out is not None else None
-    writer = None if log_path is None else _open_log(log_path, rotor, plan, xml, model, probe,
-                                                      chunk_size)
-    run = _Run(model, probe, plan, kick, writer)
+    writer = None if log_path is None else _open_log(log_path, rotor, plan, xml, mjm, probe,
+                                                      chunk_size, extra)
+    run = _Run(mjm, probe, plan, kick, writer)
     if eq is not None:
         run.data.qpos[:], run.data.qvel[:] = eq.qpos, eq.qvel
     status, reason, wall = run.execute(_progress(plan, progress))
-    return run.result(rotor, status, reason, wall, log_path)
+    return replace(run.result(rotor, status, reason, wall, log_path), discretisation=disc,
+                   linear=lin)

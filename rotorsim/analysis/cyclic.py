@@ -1,0 +1,353 @@
+"""Cyclic symmetry of a rotor of N identical, evenly spaced blades on an isotropic hub.
+
+Turning the whole rotor by theta = 2 pi / N about the spin axis and naming
+blade k ``k + 1`` gives the same rotor: the map P that moves blade k's DOFs
+to blade k + 1's and turns every in-plane pair of hub or support DOFs
+(``x`` with ``y``, ``rx`` with ``ry``, ``roll`` with ``pitch``) by theta
+commutes with the linearised dynamics, A P = P A. Two savings follow
+(docs/linearisation.md, "Cyclic symmetry"):
+
+- **linearisation**: the columns of da/dq belonging to blade k are P^k times
+  blade 0's, so only blade 0's DOFs and the hub's and support's need finite
+  differences (:func:`rotorsim.analysis.linearise.linearise`);
+- **eigen-solution**: in the real basis of nodal diameters K = 0 ... N/2
+  (:meth:`Cyclic.blocks`) A is block-diagonal, so one large eigenproblem
+  becomes N/2 + 1 small ones. The hub's and support's in-plane pairs enter
+  K = 1, their other DOFs (``z``, ``rz``, ``yaw``) K = 0.
+
+Whether a rotor has the symmetry is decided by the model (equal bodies and
+joints blade by blade, equal pair members) and by the matrices themselves
+(:meth:`Cyclic.commutator`); every caller falls back to the full path
+otherwise and says why.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+import scipy.sparse
+
+from rotorsim.build.names import parse_dof
+
+__all__ = ["COMMUTATOR_RTOL", "Block", "Cyclic", "cyclic_layout", "model_asymmetry", "split_blocks"]
+
+#: Relative Frobenius norm of P X P^T - X below which a matrix counts as
+#: cyclic-symmetric. Finite-difference noise of the hub and support columns
+#: is measured at 1e-9 ... 3e-8 on the built-in rotors (docs/linearisation.md);
+#: a genuine asymmetry of this relative size moves eigenvalues by about as much.
+COMMUTATOR_RTOL = 1e-6
+#: In-plane pairs (first turned towards second by a positive rotation about the spin axis).
+_PAIRS = (("hub/x", "hub/y"), ("hub/rx", "hub/ry"), ("support/x", "support/y"),
+          ("support/roll", "support/pitch"))
+
+
+@dataclass(frozen=True, eq=False)
+class Cyclic:
+    """The symmetry map P on a DOF vector, and the nodal-diameter basis.
+
+    Attributes
+    ----------
+    index : numpy.ndarray
+        (N, n_blade_dofs) position of blade k's j-th DOF in the vector.
+    pairs : tuple of (int, int)
+        In-plane pairs of non-blade DOFs turned by P.
+    size : int
+        Length of the DOF vector.
+    sign : float
+        +1 or -1: P turns the pairs by sign x 2 pi / N.
+    """
+
+    index: np.ndarray
+    pairs: tuple[tuple[int, int], ...]
+    size: int
+    sign: float = 1.0
+
+    @property
+    def n_blades(self) -> int:
+        """Blade count N."""
+        return int(self.index.shape[0])
+
+    def with_sign(self, sign: float) -> Cyclic:
+        """The same layout with the pairs turned the other way (``sign`` +1 or -1)."""
+        return Cyclic(self.index, self.pairs, self.size, float(sign))
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_ops", {})
+
+    def operator(self, power: int = 1) -> scipy.sparse.csr_matrix:
+        """P^power as a sparse (size x size) matrix."""
+        n_b = self.n_blades
+        power %= n_b
+        ops: dict[int, scipy.sparse.csr_matrix] = self._ops  # type: ignore[attr-defined]
+        if power in ops:
+            return ops[power]
+        rows = [np.roll(self.index, -power, axis=0).ravel()]
+        cols = [self.index.ravel()]
+        vals = [np.ones(self.index.size)]
+        angle = self.sign * 2.0 * math.pi * power / n_b
+        c, s = math.cos(angle), math.sin(angle)
+        for x, y in self.pairs:
+            rows.append(np.array([x, x, y, y]))
+            cols.append(np.array([x, y, x, y]))
+            vals.append(np.array([c, -s, s, c]))
+        moved = np.zeros(self.size, dtype=bool)
+        for r in rows:
+            moved[r] = True
+        fixed = np.nonzero(~moved)[0]
+        rows.append(fixed)
+        cols.append(fixed)
+        vals.append(np.ones(fixed.size))
+        op = scipy.sparse.csr_matrix((np.concatenate(vals), (np.concatenate(rows),
+                                                             np.concatenate(cols))),
+                                     shape=(self.size, self.size))
+        ops[power] = op
+        return op
+
+    def commutator(self, matrix: np.ndarray) -> float:
+        """||P X P^T - X||_F / ||X||_F for a square ``matrix`` X on this vector (0 for X = 0)."""
+        p = self.operator()
+        norm = float(np.linalg.norm(matrix))
+        if norm == 0.0:
+            return 0.0
+        moved = np.asarray((p @ (p @ matrix).T).T)
+        return float(np.linalg.norm(moved - matrix)) / norm
+
+    def blocks(self) -> list[tuple[int, scipy.sparse.csc_matrix]]:
+        """Orthonormal bases (size x m_K) of the nodal-diameter subspaces, K = 0 ... N/2.
+
+        K = 0 (real): the collective blade motion and the non-paired hub and
+        support DOFs. K = N/2 (N even, real): the alternating combination
+        (with the pairs when N = 2, which turns them by pi). 0 < K < N/2
+        (complex): the travelling wave exp(i K k theta) / sqrt(N) of each
+        blade DOF over the blades k, and for K = 1 each pair as the complex
+        combination that P multiplies by the same factor exp(-i K theta);
+        its conjugate is the subspace of N - K.
+        """
+        n_b, n_j = self.index.shape
+        theta = 2.0 * math.pi / n_b
+        paired = {i for pair in self.pairs for i in pair}
+        blade = set(int(i) for i in self.index.ravel())
+        singles = [i for i in range(self.size) if i not in blade and i not in paired]
+        b = np.arange(n_b)
+        out = []
+        for k in range(n_b // 2 + 1):
+            real = k == 0 or 2 * k == n_b
+            wave = np.cos(k * b * theta) / math.sqrt(n_b) if real else (
+                np.exp(1j * k * b * theta) / math.sqrt(n_b))
+            rows = [self.index.T.ravel()]  # blade DOF j's column holds index[:, j]
+            cols = [np.repeat(np.arange(n_j), n_b)]
+            vals = [np.tile(wave, n_j)]
+            m = n_j
+            if k == 0:
+                rows.append(np.array(singles, dtype=int))
+                cols.append(m + np.arange(len(singles)))
+                vals.append(np.ones(len(singles)))
+                m += len(singles)
+            elif k == 1 and real:  # N = 2: P turns each pair by pi, -1 on both
+                flat = np.array(sorted(paired), dtype=int)
+                rows.append(flat)
+                cols.append(m + np.arange(flat.size))
+                vals.append(np.ones(flat.size))
+                m += flat.size
+            elif k == 1:
+                # P turns (x, y) by alpha = sign theta: (1, i sign) / sqrt(2)
+                # has the factor exp(-i alpha sign) = exp(-i theta), as the waves.
+                for x, y in self.pairs:
+                    rows.append(np.array([x, y]))
+                    cols.append(np.array([m, m]))
+                    vals.append(np.array([1.0, 1j * self.sign]) / math.sqrt(2.0))
+                    m += 1
+            data = np.concatenate(vals)
+            basis = scipy.sparse.csc_matrix(
+                (data if not real else data.real, (np.concatenate(rows), np.concatenate(cols))),
+                shape=(self.size, m))
+            basis.eliminate_zeros()
+            out.append((k, basis))
+        return out
+
+    def shift_rows(self, rows: np.ndarray, power: int) -> np.ndarray:
+        """P^power applied to each row (a DOF vector) of ``rows`` (m x size)."""
+        return np.asarray((self.operator(power) @ np.asarray(rows).T).T)
+
+
+def cyclic_layout(dof_names: tuple[str, ...] | list[str]) -> tuple[Cyclic | None, str]:
+    """The symmetry map of a DOF vector named ``dof_names``, or None and the reason.
+
+    Needs at least two blades with the same joints, and each in-plane hub or
+    support DOF together with its partner. Says nothing about the values
+    (see :func:`model_asymmetry` and :meth:`Cyclic.commutator`).
+    """
+    names = list(dof_names)
+    per_blade: dict[int, list[tuple[int, int]]] = {}
+    for col, name in enumerate(names):
+        p = parse_dof(name)  # every DOF in the scheme, or ValueError
+        if p.blade >= 0:
+            per_blade.setdefault(p.blade, []).append((p.segment, col))
+    if len(per_blade) < 2:
+        return None, "fewer than two blades"
+    # The order of rotorsim.analysis.modal.blade_columns: hinges, then by segment.
+    rows = [[c for _, c in sorted(per_blade[b])] for b in sorted(per_blade)]
+    local = [[names[c].split("/", 1)[1] for c in r] for r in rows]
+    for b, r in zip(sorted(per_blade), local, strict=True):
+        if r != local[0]:
+            return None, f"blade {b} has other joints than blade {min(per_blade)}"
+    index = np.array(rows, dtype=int)
+    pos = {n: i for i, n in enumerate(names)}
+    pairs = []
+    for x, y in _PAIRS:
+        if (x in pos) != (y in pos):
+            have, lack = (x, y) if x in pos else (y, x)
+            return None, f"{have} has no partner {lack}: the hub or support is not isotropic"
+        if x in pos:
+            pairs.append((pos[x], pos[y]))
+    return Cyclic(index, tuple(pairs), len(names)), ""
+
+
+def _differs(a: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """Rows of ``a`` (m, ...) unequal to the matching rows of ``ref`` beyond round-off."""
+    a = a.reshape(a.shape[0], -1)
+    ref = ref.reshape(ref.shape[0], -1)
+    scale = 1e-12 * (1.0 + np.max(np.abs(ref))) if ref.size else 0.0
+    return np.any(np.abs(a - ref) > 1e-12 * np.abs(ref) + scale, axis=1)
+
+
+def _per_blade(names: list[str]) -> dict[int, dict[str, int]]:
+    out: dict[int, dict[str, int]] = {}
+    for i, name in enumerate(names):
+        head, _, local = name.partition("/")
+        if local and head.startswith("blade") and head[5:].isdigit():
+            out.setdefault(int(head[5:]), {})[local] = i
+    return out
+
+
+def model_asymmetry(model: mujoco.MjModel) -> str:
+    """Why the blades (or the in-plane pairs) of ``model`` are not alike, or "" when they are.
+
+    Compares, blade by blade against blade 0 and by local name, each body's
+    mass, inertia and centre of mass, and each joint's spring, spring
+    reference, damping, armature, axis and position; for each in-plane hub
+    or support pair, the two joints' spring, damping and armature. Body
+    placements need no check: a blade's root is placed by its azimuth, and
+    the placements inboard are local.
+    """
+    body_names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, i) or ""
+                  for i in range(model.nbody)]
+    joint_names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) or ""
+                   for j in range(model.njnt)]
+    bodies, joints = _per_blade(body_names), _per_blade(joint_names)
+    by_name = {n: j for j, n in enumerate(joint_names)}
+    if len(bodies) < 2:
+        return "fewer than two blades"
+    first = min(bodies)
+    ref_b, ref_j = bodies[first], joints.get(first, {})
+    for k in sorted(bodies):
+        if set(bodies[k]) != set(ref_b) or set(joints.get(k, {})) != set(ref_j):
+            return f"blade {k} has other bodies or joints than blade {first}"
+        local_b = sorted(ref_b)
+        mine = np.array([bodies[k][n] for n in local_b], dtype=int)
+        ref = np.array([ref_b[n] for n in local_b], dtype=int)
+        for what, arr in (("mass", model.body_mass), ("inertia", model.body_inertia),
+                          ("centre of mass", model.body_ipos),
+                          ("inertia frame", model.body_iquat)):
+            bad = _differs(arr[mine], arr[ref])
+            if bad.any():
+                return (f"blade {k} body {local_b[int(np.argmax(bad))]}: {what} differs from "
+                        f"blade {first}")
+        local_j = sorted(ref_j)
+        if not local_j:
+            continue
+        mine = np.array([joints[k][n] for n in local_j], dtype=int)
+        ref = np.array([ref_j[n] for n in local_j], dtype=int)
+        dm, dr = model.jnt_dofadr[mine], model.jnt_dofadr[ref]
+        qm, qr = model.jnt_qposadr[mine], model.jnt_qposadr[ref]
+        for what, a, b in (("spring", model.jnt_stiffness[mine], model.jnt_stiffness[ref]),
+                           ("spring reference", model.qpos_spring[qm], model.qpos_spring[qr]),
+                           ("damping", model.dof_damping[dm], model.dof_damping[dr]),
+                           ("armature", model.dof_armature[dm], model.dof_armature[dr]),
+                           ("axis", model.jnt_axis[mine], model.jnt_axis[ref]),
+                           ("position", model.jnt_pos[mine], model.jnt_pos[ref])):
+            bad = _differs(np.asarray(a), np.asarray(b))
+            if bad.any():
+                return (f"blade {k} joint {local_j[int(np.argmax(bad))]}: {what} differs from "
+                        f"blade {first}")
+    for a in range(model.nu):
+        # Actuators (a lag damper as a servo) on blade joints would need
+        # their own comparison; rotorsim's blades have none.
+        name = joint_names[int(model.actuator_trnid[a, 0])]
+        if model.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT and name.startswith("blade"):
+            return f"actuator {a} acts on blade joint {name}"
+    for x, y in _PAIRS:
+        if x in by_name and y in by_name:
+            jx, jy = by_name[x], by_name[y]
+            dx, dy = model.jnt_dofadr[jx], model.jnt_dofadr[jy]
+            for what, a, b in (("spring", model.jnt_stiffness[jx], model.jnt_stiffness[jy]),
+                               ("damping", model.dof_damping[dx], model.dof_damping[dy]),
+                               ("armature", model.dof_armature[dx], model.dof_armature[dy])):
+                if _differs(np.atleast_1d(a), np.atleast_1d(b)).any():
+                    return f"{x} and {y} differ in their {what}: the support is not isotropic"
+    return ""
+
+
+@dataclass(frozen=True)
+class Block:
+    """One nodal diameter's part of a linear system in the real basis of :meth:`Cyclic.blocks`.
+
+    Attributes
+    ----------
+    k : int
+        Nodal diameter K (0 ... N/2).
+    basis : scipy.sparse.csc_matrix
+        (n, m) orthonormal basis: q = basis z; complex for 0 < K < N/2, whose
+        conjugate is the basis of N - K.
+    mass : numpy.ndarray
+        (m, m) mass matrix [kg, kg m^2] in z (Hermitian).
+    state : numpy.ndarray
+        (2m, 2m) state matrix [1/s] of (z, z').
+    """
+
+    k: int
+    basis: scipy.sparse.csc_matrix
+    mass: np.ndarray
+    state: np.ndarray
+
+    @property
+    def complex(self) -> bool:
+        """Whether the block is complex (0 < K < N/2: its conjugate is N - K's)."""
+        return bool(np.iscomplexobj(self.state))
+
+
+def _project(basis: scipy.sparse.csc_matrix, matrix: np.ndarray) -> np.ndarray:
+    """B^H X B for a sparse basis B (n x m) and a dense X (n x n)."""
+    left = np.asarray(basis.conj().T @ matrix)
+    return np.asarray((basis.T @ left.T).T)
+
+
+def split_blocks(cyc: Cyclic, mass: np.ndarray, accel_q: np.ndarray, accel_v: np.ndarray
+                 ) -> tuple[list[Block] | None, str]:
+    """The per-K systems of x' = [[0, I], [accel_q, accel_v]] x, or None and why not.
+
+    Each of ``mass``, ``accel_q`` [1/s^2] and ``accel_v`` [1/s] (n x n) must
+    commute with P to :data:`COMMUTATOR_RTOL` (for one sense of turning);
+    the parts outside the blocks are then that small and are dropped.
+    """
+    worst, chosen = np.inf, cyc
+    for sign in (cyc.sign, -cyc.sign):
+        c = cyc.with_sign(sign)
+        err = max(c.commutator(m) for m in (accel_q, accel_v, mass))
+        if err < worst:
+            worst, chosen = err, c
+        if err <= COMMUTATOR_RTOL or not cyc.pairs:
+            break
+    if worst > COMMUTATOR_RTOL:
+        return None, (f"the linear system does not commute with the blade-to-blade rotation "
+                      f"(relative {worst:.2g} > {COMMUTATOR_RTOL:g})")
+    out = []
+    for k, basis in chosen.blocks():
+        m = basis.shape[1]
+        d_k, e_k = _project(basis, accel_q), _project(basis, accel_v)
+        state = np.block([[np.zeros((m, m)), np.eye(m)], [d_k, e_k]])
+        out.append(Block(k, basis, _project(basis, mass), state))
+    return out, ""

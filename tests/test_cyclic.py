@@ -1,0 +1,157 @@
+"""Cyclic symmetry (rotorsim.analysis.cyclic): the reduced linearisation and the per-K
+eigen-solution against the full ones (second method: every DOF differenced, one
+eigenproblem), and the fallbacks where a rotor has no symmetry."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from rotorsim import build_model, equilibrium, linearise, load_case, load_toml, modes
+from rotorsim.analysis.cyclic import cyclic_layout, model_asymmetry
+from rotorsim.analysis.stability import least_stable
+
+CASES = Path(__file__).parent / "cases"
+# Measured: the reconstructed Jacobians differ from the fully differenced ones
+# by 2e-11 (relative to their largest entry), frequencies by 1e-10.
+JAC_RTOL = 1e-8
+FREQ_RTOL = 1e-8
+GROWTH_ATOL = 1e-6  # [1/s], the neutral modes' noise floor (NOISE_GROWTH)
+
+
+def _pair(model: mujoco.MjModel, speed_hz: float):
+    eq = equilibrium(model, speed_hz)
+    return (linearise(model, eq, cyclic=False), linearise(model, eq))
+
+
+def _rel(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.abs(a - b).max() / np.abs(b).max())
+
+
+@pytest.fixture(scope="module")
+def soft8():
+    return build_model(load_case("rotor4-soft").with_bodies(8))
+
+
+def test_reconstructed_jacobians_match_full_linearisation(soft8):
+    full, cyc = _pair(soft8, 5.0)
+    assert full.cyclic is None and cyc.cyclic is not None and cyc.cyclic_note == ""
+    assert _rel(cyc.accel_q, full.accel_q) < JAC_RTOL
+    assert _rel(cyc.accel_v, full.accel_v) < JAC_RTOL
+    assert _rel(cyc.stiffness, full.stiffness) < JAC_RTOL
+
+
+@pytest.mark.parametrize("speed", [0.0, 4.0, 5.0])
+def test_per_nodal_diameter_modes_match_one_eigenproblem(soft8, speed):
+    full, cyc = _pair(soft8, speed)
+    m_full, m_cyc = modes(full, 24), modes(cyc, 24)
+    assert any(n.startswith("cyclic symmetry") for n in m_cyc.solver_notes)
+    np.testing.assert_allclose(m_cyc.frequencies_hz, m_full.frequencies_hz, rtol=FREQ_RTOL,
+                               atol=0.0)
+    # A coalesced pair (ground resonance: +-g at one frequency) may come in
+    # either order; the sorted growth rates must agree.
+    np.testing.assert_allclose(np.sort(m_cyc.growth_rates_per_s),
+                               np.sort(m_full.growth_rates_per_s), rtol=0.0, atol=GROWTH_ATOL)
+    key = [(lab.family, lab.order, lab.nodal_diameter) for lab in m_full.labels]
+    assert sorted(key, key=str) == sorted(
+        [(lab.family, lab.order, lab.nodal_diameter) for lab in m_cyc.labels], key=str)
+    lam_full, lam_cyc = least_stable(full), least_stable(cyc)
+    if lam_full.real > GROWTH_ATOL:  # unstable: the same mode
+        assert abs(lam_cyc - lam_full) < 1e-6 * abs(lam_full)
+    else:  # neutral: which mode is rightmost is noise, its growth is not
+        assert abs(lam_cyc.real) < GROWTH_ATOL
+
+
+def test_ground_resonance_growth_at_5hz_per_block(soft8):
+    # The unstable 1K pair is in the complex K = 1 block, with the hub.
+    _, cyc = _pair(soft8, 5.0)
+    lam = least_stable(cyc)
+    assert lam.real > 1.0  # 8 bodies: the onset is 4.6 Hz, so 5 Hz is well inside the band
+
+
+def test_three_blades_odd_count(tmp_path):
+    model = build_model(load_toml(CASES / "rotor3-bdamp.toml"))
+    full, cyc = _pair(model, 3.0)
+    assert cyc.cyclic is not None
+    np.testing.assert_allclose(modes(cyc, 10).frequencies_hz, modes(full, 10).frequencies_hz,
+                               rtol=FREQ_RTOL, atol=0.0)
+
+
+def test_blade_frames_evenly_spaced_to_round_off():
+    # Regression: MJCF's 6 digits put blade 1 of a 3-blade rotor 4e-7 rad off
+    # 120 deg; the equilibrium's hub then moved 1.4e-6 m off-centre and the
+    # cyclic and full paths differed by 3e-4 on near-degenerate modes.
+    for case, n in (("rotor3-bdamp.toml", 3), ("rotor6-offset", 6)):
+        rotor = load_toml(CASES / case) if case.endswith(".toml") else load_case(case)
+        model = build_model(rotor)
+        for k in range(n):
+            q = model.body_quat[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY,
+                                                  f"blade{k}/root")]
+            # The frame's turn is in the root body's quaternion (attached frame).
+            psi = 2.0 * math.atan2(q[3], q[0])
+            diff = (psi - 2.0 * math.pi * k / n + math.pi) % (2.0 * math.pi) - math.pi
+            assert abs(diff) < 1e-14, (case, k, diff)
+
+
+def test_dissimilar_blades_fall_back_to_full_path(soft8):
+    rotor = load_case("rotor4-soft").with_bodies(8)
+    odd = dataclasses.replace(rotor, blade_overrides=((1, _with_tip_mass(rotor.blade)),))
+    model = build_model(odd)
+    assert "blade 1" in model_asymmetry(model)
+    eq = equilibrium(model, 3.0)
+    lin = linearise(model, eq)
+    assert lin.cyclic is None and "blade 1" in lin.cyclic_note
+    full = linearise(model, eq, cyclic=False)
+    np.testing.assert_array_equal(lin.accel_q, full.accel_q)
+    with pytest.raises(ValueError, match="no cyclic symmetry"):
+        linearise(model, eq, cyclic=True)
+    assert not any(n.startswith("cyclic symmetry") for n in modes(lin, 6).solver_notes)
+
+
+def _with_tip_mass(blade):
+    from rotorsim.sections import PointMass
+
+    return dataclasses.replace(blade, point_masses=(PointMass(station=1.0, mass=5.0),))
+
+
+def test_anisotropic_hub_has_no_symmetry():
+    rotor = load_case("rotor4-soft").with_bodies(4)
+    f = list(rotor.hub.frequencies)
+    f[1] *= 1.1  # y spring stiffer than x
+    model = build_model(dataclasses.replace(rotor, hub=dataclasses.replace(
+        rotor.hub, frequencies=tuple(f))))
+    assert "hub/x and hub/y differ" in model_asymmetry(model)
+    lin = linearise(model, equilibrium(model, 3.0))
+    assert lin.cyclic is None and "not isotropic" in lin.cyclic_note
+
+
+def test_layout_needs_partners():
+    cyc, why = cyclic_layout(("hub/x", "blade0/seg00/flap", "blade1/seg00/flap"))
+    assert cyc is None and "hub/y" in why
+    cyc, why = cyclic_layout(("blade0/seg00/flap",))
+    assert cyc is None and "two blades" in why
+
+
+def test_blocks_are_an_orthonormal_basis_that_p_leaves_alone(soft8):
+    lin = linearise(soft8, equilibrium(soft8, 2.0))
+    cyc = lin.cyclic
+    p = cyc.operator().toarray()
+    theta = 2.0 * math.pi / cyc.n_blades
+    total = 0
+    for k, basis in cyc.blocks():
+        b = basis.toarray()
+        total += b.shape[1] * (2 if np.iscomplexobj(b) else 1)  # K and N - K
+        np.testing.assert_allclose(b.conj().T @ b, np.eye(b.shape[1]), rtol=0, atol=1e-14)
+        if 0 < k < cyc.n_blades / 2:
+            # Complex block: P multiplies it by exp(-i K theta).
+            np.testing.assert_allclose(p @ b, np.exp(-1j * k * theta) * b, rtol=0, atol=1e-14)
+        else:
+            # Real block: P keeps its span (K = 0: identity; K = N/2: -1 on the blades).
+            proj = b @ b.T
+            np.testing.assert_allclose(proj @ (p @ b), p @ b, rtol=0, atol=1e-14)
+    assert total == lin.n_dof
