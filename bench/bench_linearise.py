@@ -71,7 +71,8 @@ def bench(name: str, rotor, repeat: int) -> dict:
     model.opt.timestep, model.opt.integrator = saved
     t_full = _median(lambda: modes(linearise(model, equilibrium(model, SPEED_HZ),
                                              cyclic=False), 20), repeat)[0]
-    return {"full": t_eq + t_full,"case": name, "nv": model.nv, "eq": t_eq, "lin": t_lin, "eig": t_eig,
+    return {"full": t_eq + t_full, "case": name, "nv": model.nv, "eq": t_eq, "lin": t_lin,
+            "eig": t_eig,
             "total": t_eq + t_lin + t_eig, "evals": t_evals, "ratio": t_lin / t_evals,
             "old": statistics.median(t_old), "new": statistics.median(t_new),
             "speedup": statistics.median(t_new) / statistics.median(t_old), "d_freq": d_freq}

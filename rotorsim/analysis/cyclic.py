@@ -106,14 +106,48 @@ class Cyclic:
         ops[power] = op
         return op
 
-    def commutator(self, matrix: np.ndarray) -> float:
-        """||P X P^T - X||_F / ||X||_F for a square ``matrix`` X on this vector (0 for X = 0)."""
-        p = self.operator()
+    def _moved(self, matrix: np.ndarray) -> np.ndarray:
+        """P X P^T by indexing: P permutes the blades' DOFs and turns the pairs."""
+        n_b = self.n_blades
+        # (P v)[index[b + 1]] = v[index[b]]: P v = v[src].
+        src = np.arange(self.size)
+        src[np.roll(self.index, -1, axis=0).ravel()] = self.index.ravel()
+        out = matrix[np.ix_(src, src)]
+        if self.pairs:
+            angle = self.sign * 2.0 * math.pi / n_b
+            c, s = math.cos(angle), math.sin(angle)
+            rot = np.array([[c, -s], [s, c]])
+            for x, y in self.pairs:
+                xy = [x, y]
+                out[xy, :] = rot @ out[xy, :]
+                out[:, xy] = out[:, xy] @ rot.T
+        return out
+
+    def commutator(self, matrix: np.ndarray, columns: np.ndarray | None = None) -> float:
+        """||P X P^T - X||_F / ||X||_F for a square ``matrix`` X on this vector (0 for X = 0).
+
+        ``columns``: only those columns of the difference (the others known
+        to commute, e.g. blade columns made from blade 0's by P).
+        """
         norm = float(np.linalg.norm(matrix))
         if norm == 0.0:
             return 0.0
-        moved = np.asarray((p @ (p @ matrix).T).T)
-        return float(np.linalg.norm(moved - matrix)) / norm
+        if columns is None:
+            return float(np.linalg.norm(self._moved(matrix) - matrix)) / norm
+        # (P X P^T)[:, c] = P X[:, src(c)] turned: gather, then P on the rows.
+        src = np.arange(self.size)
+        src[np.roll(self.index, -1, axis=0).ravel()] = self.index.ravel()
+        cols = np.asarray(columns, dtype=int)
+        part = np.asarray(self.operator() @ matrix[:, src[cols]])
+        # The turned pairs among the columns: P^T on the right mixes x and y.
+        angle = self.sign * 2.0 * math.pi / self.n_blades
+        c, s = math.cos(angle), math.sin(angle)
+        where = {int(v): i for i, v in enumerate(cols)}
+        for x, y in self.pairs:
+            if x in where and y in where:
+                px, py = part[:, where[x]].copy(), part[:, where[y]].copy()
+                part[:, where[x]], part[:, where[y]] = c * px - s * py, s * px + c * py
+        return float(np.linalg.norm(part - matrix[:, cols])) / norm
 
     def blocks(self) -> list[tuple[int, scipy.sparse.csc_matrix]]:
         """Orthonormal bases (size x m_K) of the nodal-diameter subspaces, K = 0 ... N/2.
@@ -325,18 +359,26 @@ def _project(basis: scipy.sparse.csc_matrix, matrix: np.ndarray) -> np.ndarray:
     return np.asarray((basis.T @ left.T).T)
 
 
-def split_blocks(cyc: Cyclic, mass: np.ndarray, accel_q: np.ndarray, accel_v: np.ndarray
-                 ) -> tuple[list[Block] | None, str]:
+def split_blocks(cyc: Cyclic, mass: np.ndarray, accel_q: np.ndarray, accel_v: np.ndarray,
+                 *, blade_columns_symmetric: bool = False) -> tuple[list[Block] | None, str]:
     """The per-K systems of x' = [[0, I], [accel_q, accel_v]] x, or None and why not.
 
     Each of ``mass``, ``accel_q`` [1/s^2] and ``accel_v`` [1/s] (n x n) must
     commute with P to :data:`COMMUTATOR_RTOL` (for one sense of turning);
     the parts outside the blocks are then that small and are dropped.
+    ``blade_columns_symmetric``: the blade columns of all three were made
+    from blade 0's by P (the reduced linearisation), so only the other
+    columns are checked.
     """
+    others = None
+    if blade_columns_symmetric:
+        blade = np.zeros(cyc.size, dtype=bool)
+        blade[cyc.index.ravel()] = True
+        others = np.nonzero(~blade)[0]
     worst, chosen = np.inf, cyc
     for sign in (cyc.sign, -cyc.sign):
         c = cyc.with_sign(sign)
-        err = max(c.commutator(m) for m in (accel_q, accel_v, mass))
+        err = max(c.commutator(m, others) for m in (accel_q, accel_v, mass))
         if err < worst:
             worst, chosen = err, c
         if err <= COMMUTATOR_RTOL or not cyc.pairs:

@@ -256,7 +256,9 @@ def _blocks(lin: LinearSystem, state: np.ndarray) -> list | None:
     if lin.cyclic is None:
         return None
     n = lin.n_dof
-    blocks, _ = split_blocks(lin.cyclic, lin.mass, state[n:, :n], state[n:, n:])
+    # analytic_vel with a symmetry made blades 1 ... N-1 from blade 0 by P.
+    blocks, _ = split_blocks(lin.cyclic, lin.mass, state[n:, :n], state[n:, n:],
+                             blade_columns_symmetric=lin.linearisation == "analytic_vel")
     return blocks
 
 
@@ -288,7 +290,7 @@ def _upper(lam: np.ndarray, vec: np.ndarray | None, complex_block: bool
 
 def _block_eigen(blocks: list, n_want: int) -> EigenSolution:
     """Lowest modes of each nodal diameter's system, in the full DOFs, merged."""
-    lams, vecs, notes, solvers = [], [], [_cyclic_note(blocks)], set()
+    lams, vecs, notes, used = [], [], [_cyclic_note(blocks)], []
     below = float("inf")
     for b in blocks:
         m = b.basis.shape[1]
@@ -300,8 +302,10 @@ def _block_eigen(blocks: list, n_want: int) -> EigenSolution:
         # Each block is complete below its own bound; the union below the least.
         below = min(below, sol.complete_below)
         notes += [f"K={b.k}: {x}" for x in sol.notes]
-        solvers.add(sol.solver)
-    solver = solvers.pop() if len(solvers) == 1 else "dense"
+        used.append(sol.solver)
+    notes[0] += " with " + ", ".join(f"K={b.k}: {s}" for b, s in zip(blocks, used, strict=True))
+    # One word for the whole: the least structured solver any block needed.
+    solver = next(s for s in ("arnoldi", "dense", "hermitian") if s in used)
     return EigenSolution(np.concatenate(lams), np.hstack(vecs), solver, below, tuple(notes))
 
 

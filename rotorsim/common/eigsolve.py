@@ -281,3 +281,4 @@ def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int
     if k >= n:
         bound = float("inf")
     return EigenSolution(1j * omega, vec, "hermitian", bound)
+
