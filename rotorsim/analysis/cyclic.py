@@ -203,8 +203,20 @@ class Cyclic:
         return out
 
     def shift_rows(self, rows: np.ndarray, power: int) -> np.ndarray:
-        """P^power applied to each row (a DOF vector) of ``rows`` (m x size)."""
-        return np.asarray((self.operator(power) @ np.asarray(rows).T).T)
+        """P^power applied to each row (a DOF vector) of ``rows`` (m x size).
+
+        By indexing: (P^p v)[index[b + p]] = v[index[b]], then the pairs turned.
+        """
+        rows = np.asarray(rows)
+        src = np.arange(self.size)
+        src[np.roll(self.index, -power, axis=0).ravel()] = self.index.ravel()
+        out = rows[:, src]
+        angle = self.sign * 2.0 * math.pi * power / self.n_blades
+        c, s = math.cos(angle), math.sin(angle)
+        for x, y in self.pairs:
+            vx, vy = out[:, x].copy(), out[:, y].copy()
+            out[:, x], out[:, y] = c * vx - s * vy, s * vx + c * vy
+        return out
 
 
 def cyclic_layout(dof_names: tuple[str, ...] | list[str]) -> tuple[Cyclic | None, str]:

@@ -16,6 +16,7 @@ Springless root hinges are weighted by their centrifugal stiffness
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 
 import numpy as np
@@ -85,12 +86,18 @@ def blade_columns(dof_names: tuple[str, ...]) -> dict[int, list[int]]:
     dict of int to list of int
         Blade index -> its columns; empty for a model without blades.
     """
+    return {b: list(cols) for b, cols in _blade_columns(tuple(dof_names))}
+
+
+# Cached: labelling asks for the same model's columns a dozen times per speed.
+@functools.lru_cache(maxsize=64)
+def _blade_columns(dof_names: tuple[str, ...]) -> tuple[tuple[int, tuple[int, ...]], ...]:
     per_blade: dict[int, list[tuple[int, int]]] = {}
     for col, name in enumerate(dof_names):
         p = parse_dof(name)
         if p.blade >= 0:
             per_blade.setdefault(p.blade, []).append((p.segment, col))
-    return {b: [col for _, col in sorted(per_blade[b])] for b in sorted(per_blade)}
+    return tuple((b, tuple(col for _, col in sorted(per_blade[b]))) for b in sorted(per_blade))
 
 
 def _local(name: str) -> str:
