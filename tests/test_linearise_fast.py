@@ -139,3 +139,24 @@ def test_cli_modes_takes_the_cheaper_linearisation(capsys):
                      "--linearisation", method]) == 0
         out[method] = [m["frequency_hz"] for m in json.loads(capsys.readouterr().out)["modes"]]
     np.testing.assert_allclose(out["analytic_vel"], out["transition"], rtol=1e-7, atol=0)
+
+
+def test_inverse_path_keeps_actuator_forces_whatever_centered():
+    # Regression: the inverse path passed ``centered`` as mjd_inverseFD's
+    # flg_actuation, so centered=False dropped the forces of actuators (here
+    # a lag damper as a velocity servo on one blade's hinge) from C.
+    from rotorsim.build import to_xml
+
+    xml = to_xml(load_toml(CASES / "hinged-rigid.toml"))
+    kv = 800.0  # [N m s/rad]
+    xml = xml.replace("</actuator>",
+                      f'<velocity name="damper" joint="blade0/hinge/lag" kv="{kv}"/></actuator>')
+    model = mujoco.MjModel.from_xml_string(xml)
+    eq = equilibrium(model, 4.0)
+    ref = linearise(model, eq, linearisation="analytic_vel")
+    j = ref.dof_names.index("blade0/hinge/lag")
+    for centered in (True, False):
+        inv = linearise(model, eq, linearisation="inverse", centered=centered)
+        # The damper's kv is in C on every path (FD step 1e-6: atol 1e-3 of kv).
+        assert inv.damping[j, j] == pytest.approx(ref.damping[j, j], rel=0, abs=1e-3 * kv)
+        assert ref.damping[j, j] >= kv

@@ -394,7 +394,8 @@ def linearise(
         spurious growth rates up to 1.3e-4 1/s at 6 Hz, above the stability
         threshold. Use them for frequencies only. With ``"analytic_vel"``
         only positions are differenced (velocities are analytic), so the
-        bias of neutral growth rates is 1.1e-8 1/s there.
+        bias of neutral growth rates is 1.1e-8 1/s there. The ``"inverse"``
+        path ignores it (``mjd_inverseFD`` has no such option).
     dt : float
         Time step [s] of the differentiated Euler step (transition only).
     data : mujoco.MjData, optional
@@ -443,8 +444,10 @@ def linearise(
         data.qacc[:] = 0.0
         dfdq, dfdv = np.zeros((nv, nv)), np.zeros((nv, nv))
         # M = df/da exactly: take it from mj_fullM instead of differencing.
-        mujoco.mjd_inverseFD(model, data, eps, int(centered), dfdq, dfdv, None,
-                             None, None, None, None)
+        # flg_actuation = 1: actuator forces (a damper as a servo) are forces
+        # of the system, as on the other paths. (Its place once held
+        # ``centered``, which mjd_inverseFD has no use for.)
+        mujoco.mjd_inverseFD(model, data, eps, 1, dfdq, dfdv, None, None, None, None, None)
         full = np.zeros((nv, nv))
         mujoco.mj_fullM(model, data, full)
         sub = np.ix_(keep, keep)
