@@ -5,6 +5,7 @@ eigenproblem), and the fallbacks where a rotor has no symmetry."""
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 from pathlib import Path
 
@@ -155,3 +156,19 @@ def test_blocks_are_an_orthonormal_basis_that_p_leaves_alone(soft8):
             proj = b @ b.T
             np.testing.assert_allclose(proj @ (p @ b), p @ b, rtol=0, atol=1e-14)
     assert total == lin.n_dof
+
+
+def test_cli_no_cyclic_gives_the_full_path_and_the_same_modes(capsys):
+    from rotorsim.cli import main
+
+    out = []
+    for extra in ([], ["--no-cyclic"]):
+        assert main(["modes", "rotor4-soft", "--speed", "5", "--modes", "6", "--bodies", "4",
+                     "--json", *extra]) == 0
+        out.append(json.loads(capsys.readouterr().out))
+    with_sym, without = out
+    assert any(n.startswith("cyclic symmetry") for n in with_sym["solver_notes"])
+    assert not any(n.startswith("cyclic symmetry") for n in without["solver_notes"])
+    np.testing.assert_allclose([m["frequency_hz"] for m in with_sym["modes"]],
+                               [m["frequency_hz"] for m in without["modes"]],
+                               rtol=FREQ_RTOL, atol=0.0)

@@ -26,6 +26,7 @@ def mbs_modes(
     eigen_method: str = "exact",
     analysis: str = "auto",
     frame: str = "rotating",
+    cyclic: bool | None = None,
 ) -> Modes:
     """Equilibrium, linearisation and eigen-solution at one rotor speed.
 
@@ -63,6 +64,10 @@ def mbs_modes(
     frame : str
         ``rotating`` or (supported rotors only) ``fixed``: the frame of the
         frequencies.
+    cyclic : bool, optional
+        Use the cyclic symmetry of identical blades (see
+        :func:`rotorsim.analysis.linearise`): None (default) where the rotor
+        has it, False never (the full linearisation and one eigenproblem).
     """
     model = model_of(model)
     from rotorsim.analysis import periodic
@@ -83,5 +88,6 @@ def mbs_modes(
     if linearisation is None:
         # log(z)/dt needs the Euler step's transition matrix.
         linearisation = "transition" if eigen_method == "log" else "analytic_vel"
-    return modes(linearise(model, eq, linearisation=linearisation, eps=eps, dt=dt), n_modes=n_modes,
+    return modes(linearise(model, eq, linearisation=linearisation, eps=eps, dt=dt,
+                           cyclic=cyclic), n_modes=n_modes,
                  eigen_method=eigen_method)

@@ -119,7 +119,8 @@ def _modes_result(args: argparse.Namespace, rotor: RotorSpec) -> Any:
             return richardson_modes(rotor, args.speed, bodies=pair, n_modes=args.modes,
                                     linearisation=args.linearisation)
         return mbs_modes(build_model(rotor), args.speed, n_modes=args.modes,
-                         linearisation=args.linearisation)
+                         linearisation=args.linearisation,
+                         cyclic=False if getattr(args, "no_cyclic", False) else None)
     from rotorsim.compare.methods import reference_modes
 
     return reference_modes(rotor, args.speed, method=method, n_modes=args.modes,
@@ -387,6 +388,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="MuJoCo FD path for --method mbs (default analytic_vel: analytic "
                         "velocity terms, position differences only, 3-10x cheaper than "
                         "transition; a rotor on a support: transition)")
+    p.add_argument("--no-cyclic", action="store_true",
+                   help="--method mbs: no cyclic symmetry of identical blades (all DOFs "
+                        "differenced, one eigenproblem; to check the per-nodal-diameter "
+                        "solution, docs/linearisation.md)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
     p.add_argument("--plot", metavar="FILE.png", help="bar chart of the frequencies")
     p.add_argument("--shape", type=count("--shape"), metavar="I",
