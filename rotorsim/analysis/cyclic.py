@@ -10,10 +10,11 @@ commutes with the linearised dynamics, A P = P A. Two savings follow
 - **linearisation**: the columns of da/dq belonging to blade k are P^k times
   blade 0's, so only blade 0's DOFs and the hub's and support's need finite
   differences (:func:`rotorsim.analysis.linearise.linearise`);
-- **eigen-solution**: in the real basis of nodal diameters K = 0 ... N/2
-  (:meth:`Cyclic.blocks`) A is block-diagonal, so one large eigenproblem
-  becomes N/2 + 1 small ones. The hub's and support's in-plane pairs enter
-  K = 1, their other DOFs (``z``, ``rz``, ``yaw``) K = 0.
+- **eigen-solution**: in the basis of nodal diameters K = 0 ... N/2
+  (:meth:`Cyclic.blocks`: real for K = 0 and N/2, complex travelling waves
+  in between) A is block-diagonal, so one large eigenproblem becomes
+  N/2 + 1 small ones. The hub's and support's in-plane pairs enter K = 1,
+  their other DOFs (``z``, ``rz``, ``yaw``) K = 0.
 
 Whether a rotor has the symmetry is decided by the model (equal bodies and
 joints blade by blade, equal pair members) and by the matrices themselves
@@ -35,9 +36,9 @@ from rotorsim.build.names import parse_dof
 __all__ = ["COMMUTATOR_RTOL", "Block", "Cyclic", "cyclic_layout", "model_asymmetry", "split_blocks"]
 
 #: Relative Frobenius norm of P X P^T - X below which a matrix counts as
-#: cyclic-symmetric. Finite-difference noise of the hub and support columns
-#: is measured at 1e-9 ... 3e-8 on the built-in rotors (docs/linearisation.md);
-#: a genuine asymmetry of this relative size moves eigenvalues by about as much.
+#: cyclic-symmetric. The fully differenced Jacobians of the built-in 4-blade
+#: rotors measure 1e-11 ... 1.4e-10; a genuine asymmetry of this relative
+#: size is symmetrised away and moves eigenvalues by about as much.
 COMMUTATOR_RTOL = 1e-6
 #: In-plane pairs (first turned towards second by a positive rotation about the spin axis).
 _PAIRS = (("hub/x", "hub/y"), ("hub/rx", "hub/ry"), ("support/x", "support/y"),
@@ -70,12 +71,18 @@ class Cyclic:
         """Blade count N."""
         return int(self.index.shape[0])
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_ops", {})
+
     def with_sign(self, sign: float) -> Cyclic:
         """The same layout with the pairs turned the other way (``sign`` +1 or -1)."""
         return Cyclic(self.index, self.pairs, self.size, float(sign))
 
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "_ops", {})
+    def _src(self, power: int) -> np.ndarray:
+        """Indices with (P^power v) = v[src] on the blades' DOFs (identity elsewhere)."""
+        src = np.arange(self.size)
+        src[np.roll(self.index, -power, axis=0).ravel()] = self.index.ravel()
+        return src
 
     def operator(self, power: int = 1) -> scipy.sparse.csr_matrix:
         """P^power as a sparse (size x size) matrix."""
@@ -109,9 +116,7 @@ class Cyclic:
     def _moved(self, matrix: np.ndarray) -> np.ndarray:
         """P X P^T by indexing: P permutes the blades' DOFs and turns the pairs."""
         n_b = self.n_blades
-        # (P v)[index[b + 1]] = v[index[b]]: P v = v[src].
-        src = np.arange(self.size)
-        src[np.roll(self.index, -1, axis=0).ravel()] = self.index.ravel()
+        src = self._src(1)  # (P v)[index[b + 1]] = v[index[b]]
         out = matrix[np.ix_(src, src)]
         if self.pairs:
             angle = self.sign * 2.0 * math.pi / n_b
@@ -135,8 +140,7 @@ class Cyclic:
         if columns is None:
             return float(np.linalg.norm(self._moved(matrix) - matrix)) / norm
         # (P X P^T)[:, c] = P X[:, src(c)] turned: gather, then P on the rows.
-        src = np.arange(self.size)
-        src[np.roll(self.index, -1, axis=0).ravel()] = self.index.ravel()
+        src = self._src(1)
         cols = np.asarray(columns, dtype=int)
         part = np.asarray(self.operator() @ matrix[:, src[cols]])
         # The turned pairs among the columns: P^T on the right mixes x and y.
@@ -208,9 +212,7 @@ class Cyclic:
         By indexing: (P^p v)[index[b + p]] = v[index[b]], then the pairs turned.
         """
         rows = np.asarray(rows)
-        src = np.arange(self.size)
-        src[np.roll(self.index, -power, axis=0).ravel()] = self.index.ravel()
-        out = rows[:, src]
+        out = rows[:, self._src(power)]
         angle = self.sign * 2.0 * math.pi * power / self.n_blades
         c, s = math.cos(angle), math.sin(angle)
         for x, y in self.pairs:
