@@ -151,3 +151,25 @@ def test_single_blade_gyroscopic_resonances():
     assert le.kind == "veering" and le.speed_hz == pytest.approx(8.6, rel=0, abs=0.1)
     # At a resonance the coupled component is no longer small.
     assert t5.share > 0.3 and t4.share > 0.3
+
+
+def test_fan_refined_by_levels_on_workers_equals_one_at_a_time():
+    # Two workers track by levels (each level's extra speeds solved together
+    # on the sweep's pool), one worker one extra speed at a time
+    # (analysis.track.track): the same refinement speeds and the same
+    # branches, to the bit (the extra speeds are solved cold either way).
+    import numpy as np
+
+    from rotorsim import load_case
+    from rotorsim.analysis.fan import fan
+
+    rotor = load_case("rotor4-soft").with_bodies(4).with_dofs(("flap", "lag"))
+    speeds = np.round(np.arange(0, 6.01, 0.25), 10)
+    par, one = (fan(rotor, speeds, n_modes=12, workers=w) for w in (2, 1))
+    assert len(par.speeds_hz) > len(speeds)  # the tracker did refine
+    np.testing.assert_array_equal(par.speeds_hz, one.speeds_hz)
+    assert [b.name for b in par.branches] == [b.name for b in one.branches]
+    for a, b in zip(par.branches, one.branches, strict=True):
+        np.testing.assert_array_equal(a.frequency_hz, b.frequency_hz)
+        np.testing.assert_array_equal(a.growth_rate_per_s, b.growth_rate_per_s)
+        np.testing.assert_array_equal(a.ambiguous, b.ambiguous)

@@ -4,10 +4,17 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Sequence
+from typing import Any
 
 from rotorsim.analysis.resonance import Resonance, find_resonances
-from rotorsim.analysis.sweep import FailedSpeed, local_solver, sweep
-from rotorsim.analysis.track import FanDiagram, track
+from rotorsim.analysis.sweep import (
+    FailedSpeed,
+    default_workers,
+    local_solver,
+    sweep,
+    worker_pool,
+)
+from rotorsim.analysis.track import FanDiagram, track, track_by_levels
 from rotorsim.build.rotor import Rotor, RotorLike, as_rotor
 from rotorsim.common.modes import Modes
 from rotorsim.errors import AnalysisError
@@ -69,17 +76,39 @@ def fan(
                          "analyses need a rotor on a fixed-frame support; this one has none")
     xml = rotor.xml
     solved = n_modes + max(4, n_modes // 4)
-    results = sweep(xml, speeds_hz, n_modes=solved, workers=workers, progress=progress)
-    good, failed, n_track = _trackable(rotor.name, speeds_hz, results, n_modes)
-    local = local_solver(xml, solved)
+    n_workers = default_workers() if workers is None else workers
+    if n_workers <= 1:
+        results = sweep(xml, speeds_hz, n_modes=solved, workers=1, progress=progress)
+        return _track_fan(rotor.name, speeds_hz, results, n_modes, max_refine,
+                          local_solver(xml, solved), batched=False)
+    # One pool for the sweep and the refinements: the tracker's extra speeds
+    # of one level go out together, one per worker (one at a time in this
+    # process they were a quarter of the fan's wall time on rotor4-soft).
+    pool = worker_pool(n_workers)
+    try:
+        results = sweep(xml, speeds_hz, n_modes=solved, progress=progress, pool=pool)
+        return _track_fan(rotor.name, speeds_hz, results, n_modes, max_refine,
+                          lambda s: sweep(xml, s, n_modes=solved, pool=pool, chunk=1),
+                          batched=True)
+    finally:
+        # Not waiting: after a failure the other tasks are dropped, not finished.
+        pool.shutdown(wait=False, cancel_futures=True)
+
+
+def _track_fan(name: str, speeds_hz: Sequence[float], results: Sequence[Modes | FailedSpeed],
+               n_modes: int, max_refine: int, solver: Any, *, batched: bool) -> FanDiagram:
+    """Track a fan of a rotor without a support; ``solver(speeds)`` solves refinements."""
+    good, failed, n_track = _trackable(name, speeds_hz, results, n_modes)
 
     def solve(speeds: list[float]) -> list[Modes | FailedSpeed]:
         return [r if isinstance(r, FailedSpeed) or len(r) >= n_track else
                 FailedSpeed(s, f"{len(r)} oscillatory mode(s)")
-                for s, r in zip(speeds, local(speeds), strict=True)]
+                for s, r in zip(speeds, solver(speeds), strict=True)]
 
-    diagram = track(rotor.name, [s for s, _ in good], [r for _, r in good],
-                    n_modes=n_track, solve=solve, max_refine=max_refine)
+    speeds, found = [s for s, _ in good], [r for _, r in good]
+    diagram = (track_by_levels(name, speeds, found, n_modes=n_track, solve=solve,
+                               max_refine=max_refine) if batched else
+               track(name, speeds, found, n_modes=n_track, solve=solve, max_refine=max_refine))
     return dataclasses.replace(diagram, failed=tuple(sorted(failed, key=lambda f: f.speed_hz)))
 
 

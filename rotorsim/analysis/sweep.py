@@ -32,6 +32,7 @@ __all__ = [
     "FailedSpeed",
     "default_workers",
     "local_solver",
+    "worker_pool",
     "progress_bar",
     "speed_grid",
     "sweep",
@@ -64,13 +65,25 @@ class FailedSpeed:
     error: str
 
 
+#: Models compiled in this (worker) process, by MJCF text: a sweep sends its
+#: speeds in chunks, and compiling the 4 x 32 rotor costs 0.15 s a chunk.
+_MODELS: dict[str, mujoco.MjModel] = {}
+
+
+def _model(xml: str) -> mujoco.MjModel:
+    if xml not in _MODELS:
+        _MODELS.clear()  # one model at a time: sweeps do not interleave models
+        _MODELS[xml] = mujoco.MjModel.from_xml_string(xml)
+    return _MODELS[xml]
+
+
 def _chunk(args: tuple[str, list[float], int]) -> list[Modes | FailedSpeed] | SweepError:
     xml, speeds, n_modes = args
     # Whatever goes wrong comes back as a value, never as an exception: an
     # exception the parent cannot unpickle kills the pool's result thread and
     # leaves the parent waiting for ever.
     try:
-        model = mujoco.MjModel.from_xml_string(xml)
+        model = _model(xml)
         # One BLAS thread per worker: multi-threaded OpenBLAS on a loaded
         # machine is up to 15x slower on these eigen-solves (measured, 2 cores).
         with one_blas_thread():
@@ -130,6 +143,16 @@ def local_solver(xml: str, n_modes: int) -> Callable[[list[float]], list[Modes |
     return solve
 
 
+def worker_pool(workers: int) -> ProcessPoolExecutor:
+    """Worker processes for :func:`sweep` (forked on Linux).
+
+    concurrent.futures, not multiprocessing.Pool: a worker that dies (or
+    whose result cannot be unpickled) raises in the caller instead of hanging.
+    """
+    ctx = mp.get_context("fork") if sys.platform.startswith("linux") else mp.get_context()
+    return ProcessPoolExecutor(max(1, workers), mp_context=ctx)
+
+
 def sweep(
     model: mujoco.MjModel | str,
     speeds_hz: Sequence[float],
@@ -137,6 +160,8 @@ def sweep(
     n_modes: int = 20,
     workers: int | None = None,
     progress: bool = False,
+    pool: ProcessPoolExecutor | None = None,
+    chunk: int | None = None,
 ) -> list[Modes | FailedSpeed]:
     """Modes at each rotor speed.
 
@@ -153,6 +178,12 @@ def sweep(
         Processes (default: the cores available); 1 runs in this process.
     progress : bool
         Draw a progress bar on stderr.
+    pool : concurrent.futures.ProcessPoolExecutor, optional
+        Worker processes to use (and leave running) instead of a pool made
+        for this call; ``model`` must then be MJCF text.
+    chunk : int, optional
+        Speeds per task (default 6: a worker walks them in order, each from
+        the previous one's equilibrium).
 
     Returns
     -------
@@ -165,15 +196,15 @@ def sweep(
     speeds = [float(s) for s in speeds_hz]
     if not speeds:
         return []
-    chunks = [speeds[i:i + _CHUNK] for i in range(0, len(speeds), _CHUNK)]
+    size = _CHUNK if chunk is None else max(1, int(chunk))
+    chunks = [speeds[i:i + size] for i in range(0, len(speeds), size)]
     update = progress_bar(len(speeds), "modes") if progress else None
     results: list[Modes | FailedSpeed] = []
     workers = default_workers() if workers is None else workers
-    if isinstance(model, str) and workers > 1 and len(chunks) > 1:
-        ctx = mp.get_context("fork") if sys.platform.startswith("linux") else mp.get_context()
-        # concurrent.futures, not multiprocessing.Pool: a worker that dies
-        # (or whose result cannot be unpickled) raises here instead of hanging.
-        pool = ProcessPoolExecutor(min(workers, len(chunks)), mp_context=ctx)
+    if isinstance(model, str) and (pool is not None or (workers > 1 and len(chunks) > 1)):
+        own = pool is None
+        if pool is None:
+            pool = worker_pool(min(workers, len(chunks)))
         try:
             for part in pool.map(_chunk, [(model, c, n_modes) for c in chunks]):
                 if isinstance(part, SweepError):
@@ -184,7 +215,8 @@ def sweep(
         except BrokenProcessPool as exc:
             raise SweepError(f"sweep worker died: {_one_line(exc)}") from None
         finally:
-            pool.shutdown(wait=False, cancel_futures=True)
+            if own:
+                pool.shutdown(wait=False, cancel_futures=True)
         return results
     compiled = mujoco.MjModel.from_xml_string(model) if isinstance(model, str) else model
     with one_blas_thread():

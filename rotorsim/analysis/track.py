@@ -37,7 +37,7 @@ import numpy as np
 from rotorsim.common.labels import ModeLabel, has_whirl
 from rotorsim.common.modes import Modes
 
-__all__ = ["Branch", "FanDiagram", "branch_names", "mac_matrix", "track"]
+__all__ = ["Branch", "FanDiagram", "branch_names", "mac_matrix", "track", "track_by_levels"]
 
 DEGENERATE_RTOL = 1e-6
 
@@ -414,6 +414,53 @@ def track(
         modes=modes,
         n_blades=n_blades,
     )
+
+
+def track_by_levels(
+    case: str,
+    speeds_hz: Sequence[float],
+    results: Sequence[Modes],
+    *,
+    solve: Callable[[list[float]], list[Any]],
+    n_modes: int | None = None,
+    mac_min: float = 0.8,
+    margin: float = 0.1,
+    max_refine: int = 3,
+) -> FanDiagram:
+    """:func:`track`, with the refinement done level by level, each level in one batch.
+
+    :func:`track` halves an ambiguous step and re-tracks at once, one extra
+    speed at a time. Here every step that a tracking pass flags as ambiguous
+    is halved together, ``solve(speeds)`` gets all the midpoints in one call
+    (so that it can solve them in parallel), and the pass is repeated, at
+    most ``max_refine`` times: the same depth per step and the same budget
+    (at most as many extra speeds as given) as :func:`track`. A midpoint
+    whose result is not a :class:`Modes` (it failed) leaves its step as it
+    is, flagged. Nothing depends on how ``solve`` schedules the speeds.
+    """
+    pts = sorted(zip((float(s) for s in speeds_hz), results, strict=True), key=lambda p: p[0])
+    if n_modes is None and pts:
+        n_modes = max(1, int(math.floor(len(pts[0][1]) * 0.8)))
+    budget = len(pts)
+    dead: set[tuple[float, float]] = set()
+    for _ in range(max_refine):
+        diagram = track(case, [p[0] for p in pts], [p[1] for p in pts], n_modes=n_modes,
+                        mac_min=mac_min, margin=margin)
+        flagged = np.any([b.ambiguous for b in diagram.branches], axis=0)
+        steps = [(pts[i - 1][0], pts[i][0]) for i in range(1, len(pts))
+                 if flagged[i] and (pts[i - 1][0], pts[i][0]) not in dead][:budget]
+        if not steps:
+            return diagram
+        budget -= len(steps)
+        mids = [0.5 * (a + b) for a, b in steps]
+        for step, mid, extra in zip(steps, mids, solve(mids), strict=True):
+            if isinstance(extra, Modes):
+                pts.append((mid, extra))
+            else:
+                dead.add(step)
+        pts.sort(key=lambda p: p[0])
+    return track(case, [p[0] for p in pts], [p[1] for p in pts], n_modes=n_modes,
+                 mac_min=mac_min, margin=margin)
 
 
 def _label_stem(b: Branch) -> str:
