@@ -266,9 +266,6 @@ def _restrict(cyc: Cyclic, keep: np.ndarray) -> Cyclic:
                   int(keep.size), cyc.sign)
 
 
-_LAST_CHECK: dict[str, float] = {}
-
-
 def _cyclic_rows(cyc: Cyclic, keep: np.ndarray, rows_of: Any
                  ) -> tuple[np.ndarray, Cyclic | None, str]:
     """dG/dq rows of the DOFs ``keep``, blades 1 ... N-1 from blade 0's by the symmetry.
@@ -308,12 +305,11 @@ def _cyclic_rows(cyc: Cyclic, keep: np.ndarray, rows_of: Any
             err = max(err, float(np.max((np.abs(pred - row) / scale)[outputs])))
         if err < worst:
             worst, chosen = err, c
-    _LAST_CHECK["worst"] = worst
     if chosen is None or worst > _CYCLIC_CHECK_RTOL:
         rest = np.array(sorted(others), dtype=int)
         out[row_of[rest]] = rows_of(rest)
-        return out, None, (f"blade 1's differenced rows differ from blade 0's turned by the "
-                           f"symmetry (relative {worst:.2g}): every DOF differenced")
+        return out, None, (f"the other blades' differenced rows differ from blade 0's turned "
+                           f"by the symmetry (relative {worst:.2g}): every DOF differenced")
     src = out[row_of[index[0]]]
     for b in range(1, n_b):
         out[row_of[index[b]]] = chosen.shift_rows(src, b)
