@@ -43,6 +43,7 @@ from rotorsim.common.labels import (
     symmetry_adapt,
 )
 from rotorsim.common.modes import Modes
+from rotorsim.errors import EigenError
 
 __all__ = [
     "BLADES_DIFFER",
@@ -330,8 +331,12 @@ def rightmost_eigenvalues(lin: LinearSystem, count: int = 1) -> np.ndarray:
     parts = []
     for b in blocks:
         if b.complex:
+            # All of a complex block's eigenvalues: no conjugate pairs to halve.
             with one_blas_thread():
                 lam = scipy.linalg.eigvals(b.state, check_finite=False)
+            if not np.all(np.isfinite(lam)):
+                raise EigenError("dense eigen-solver returned non-finite eigenvalues for the "
+                                 f"K={b.k} block (the linearised system holds NaN or inf)")
             parts.append(_upper(lam, None, True)[0])
         else:
             parts.append(rightmost(b.state, b.basis.shape[1], count).eigenvalues)
