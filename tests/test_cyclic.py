@@ -5,16 +5,20 @@ eigenproblem), and the fallbacks where a rotor has no symmetry."""
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import json
 import math
 from pathlib import Path
+from types import SimpleNamespace
 
 import mujoco
 import numpy as np
 import pytest
 
 from rotorsim import build_model, equilibrium, linearise, load_case, load_toml, modes
+from rotorsim.analysis.companion import full_velocity_rows
 from rotorsim.analysis.cyclic import cyclic_layout, model_asymmetry
+from rotorsim.analysis.equilibrium import drive_dof, state_data
 from rotorsim.analysis.stability import least_stable
 
 CASES = Path(__file__).parent / "cases"
@@ -39,12 +43,62 @@ def soft8():
     return build_model(load_case("rotor4-soft").with_bodies(8))
 
 
+def _velocity_reference(model: mujoco.MjModel, eq) -> tuple[np.ndarray, np.ndarray]:
+    """C and da/dv of the full model by centred velocity differences, exact for G's
+    quadratic velocity terms but for round-off (a second method to MuJoCo's qDeriv)."""
+    data = state_data(model, eq)
+    keep = np.array([i for i in range(model.nv) if i != drive_dof(model)])
+    rows = full_velocity_rows(model, data, SimpleNamespace(qpos=eq.qpos, qvel=eq.qvel), keep,
+                              eq.omega)
+    mujoco.mj_forward(model, data)
+    sol = np.zeros_like(rows)
+    mujoco.mj_solveM(model, data, sol, np.ascontiguousarray(rows))
+    return -rows[:, keep].T, sol.T[keep]
+
+
 def test_reconstructed_jacobians_match_full_linearisation(soft8):
     full, cyc = _pair(soft8, 5.0)
     assert full.cyclic is None and cyc.cyclic is not None and cyc.cyclic_note == ""
+    assert cyc.differenced.startswith("blade 0 on its one-blade companion")
     assert _rel(cyc.accel_q, full.accel_q) < JAC_RTOL
-    assert _rel(cyc.accel_v, full.accel_v) < JAC_RTOL
     assert _rel(cyc.stiffness, full.stiffness) < JAC_RTOL
+    # The velocity side against exact centred velocity differences on the
+    # full model: MuJoCo's qDeriv of the whole 4-blade model is off by up to
+    # 3e-8 of its largest entry (3e-5 in da/dv's tip rows, unlike blade 0's
+    # on the small companion), measured against these differences.
+    damping, accel_v = _velocity_reference(soft8, equilibrium(soft8, 5.0))
+    assert _rel(cyc.damping, damping) < JAC_RTOL
+    assert _rel(cyc.accel_v, accel_v) < JAC_RTOL
+
+
+def test_companion_checked_against_full_model(soft8, monkeypatch):
+    """A companion that is not the model's blade 0 is caught by the root and tip check."""
+    lin_mod = importlib.import_module("rotorsim.analysis.linearise")
+
+    eq = equilibrium(soft8, 5.0)
+    real = lin_mod.blade0_columns
+
+    def wrong(*args, **kwargs):
+        q, v = real(*args, **kwargs)
+        return 1.001 * q, v
+
+    monkeypatch.setattr(lin_mod, "blade0_columns", wrong)
+    lin = linearise(soft8, eq)
+    assert lin.cyclic is None and "companion" in lin.cyclic_note
+    ref = linearise(soft8, eq, cyclic=False)
+    assert _rel(lin.stiffness, ref.stiffness) == 0.0
+
+
+def test_model_without_source_uses_full_model_rows(monkeypatch):
+    """A model whose MJCF text is unknown has no companion: blade 0 differenced on the model."""
+    from rotorsim.build import to_xml
+
+    monkeypatch.setattr(importlib.import_module("rotorsim.build.sources"), "_SOURCES", {})
+    monkeypatch.setattr(importlib.import_module("rotorsim.analysis.companion"), "_BUILT", {})
+    model = mujoco.MjModel.from_xml_string(to_xml(load_case("rotor4-soft").with_bodies(4)))
+    lin = linearise(model, equilibrium(model, 4.0))
+    assert lin.cyclic is not None
+    assert lin.differenced == "blade 0, hub and support differenced on the full model"
 
 
 @pytest.mark.parametrize("speed", [0.0, 4.0, 5.0])

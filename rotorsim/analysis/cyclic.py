@@ -24,6 +24,7 @@ otherwise and says why.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -228,6 +229,12 @@ def cyclic_layout(dof_names: tuple[str, ...] | list[str]) -> tuple[Cyclic | None
     support DOF together with its partner. Says nothing about the values
     (see :func:`model_asymmetry` and :meth:`Cyclic.commutator`).
     """
+    return _layout(tuple(dof_names))
+
+
+@functools.lru_cache(maxsize=32)
+def _layout(dof_names: tuple[str, ...]) -> tuple[Cyclic | None, str]:
+    """:func:`cyclic_layout`, once per name tuple."""
     names = list(dof_names)
     per_blade: dict[int, list[tuple[int, int]]] = {}
     for col, name in enumerate(names):
@@ -254,21 +261,75 @@ def cyclic_layout(dof_names: tuple[str, ...] | list[str]) -> tuple[Cyclic | None
     return Cyclic(index, tuple(pairs), len(names)), ""
 
 
-def _differs(a: np.ndarray, ref: np.ndarray) -> np.ndarray:
-    """Rows of ``a`` (m, ...) unequal to the matching rows of ``ref`` beyond round-off."""
+def _differs(a: np.ndarray, ref: np.ndarray, scale_of: np.ndarray | None = None
+             ) -> np.ndarray:
+    """Rows of ``a`` (m, ...) unequal to the matching rows of ``ref`` beyond round-off.
+
+    Round-off is 1e-12 of each entry and of the largest |entry| of
+    ``scale_of`` (default ``ref``).
+    """
     a = a.reshape(a.shape[0], -1)
     ref = ref.reshape(ref.shape[0], -1)
-    scale = 1e-12 * (1.0 + np.max(np.abs(ref))) if ref.size else 0.0
+    top = ref if scale_of is None else scale_of
+    scale = 1e-12 * (1.0 + np.max(np.abs(top))) if top.size else 0.0
     return np.any(np.abs(a - ref) > 1e-12 * np.abs(ref) + scale, axis=1)
 
 
-def _per_blade(names: list[str]) -> dict[int, dict[str, int]]:
+def object_names(model: mujoco.MjModel, obj: mujoco.mjtObj) -> tuple[str, ...]:
+    """Names of ``model``'s bodies or joints (``obj``), "" for unnamed ones.
+
+    Decoded once per name table: mj_id2name per object costs 4 ms on the
+    4 x 32 rotor, a tenth of its linearisation.
+    """
+    adr = {mujoco.mjtObj.mjOBJ_BODY: model.name_bodyadr,
+           mujoco.mjtObj.mjOBJ_JOINT: model.name_jntadr}[obj]
+    return _decode(bytes(model.names), np.ascontiguousarray(adr).tobytes())
+
+
+@functools.lru_cache(maxsize=32)
+def _decode(blob: bytes, adr: bytes) -> tuple[str, ...]:
+    out = []
+    for a in np.frombuffer(adr, dtype=np.int32):
+        out.append(blob[a:blob.index(b"\0", a)].decode())
+    return tuple(out)
+
+
+@functools.lru_cache(maxsize=32)
+def _per_blade(names: tuple[str, ...]) -> dict[int, dict[str, int]]:
     out: dict[int, dict[str, int]] = {}
     for i, name in enumerate(names):
         head, _, local = name.partition("/")
         if local and head.startswith("blade") and head[5:].isdigit():
             out.setdefault(int(head[5:]), {})[local] = i
     return out
+
+
+@functools.lru_cache(maxsize=32)
+def _blade_tables(body_names: tuple[str, ...], joint_names: tuple[str, ...]
+                  ) -> str | tuple[list[int], list[str], np.ndarray, list[str], np.ndarray]:
+    """Blades, local body names, body ids (blades x bodies), local joint names, joint ids.
+
+    Or why the blades' bodies or joints do not match by name.
+    """
+    bodies, joints = _per_blade(body_names), _per_blade(joint_names)
+    if len(bodies) < 2:
+        return "fewer than two blades"
+    blades = sorted(bodies)
+    first = blades[0]
+    ref_b, ref_j = bodies[first], joints.get(first, {})
+    for k in blades:
+        if set(bodies[k]) != set(ref_b) or set(joints.get(k, {})) != set(ref_j):
+            return f"blade {k} has other bodies or joints than blade {first}"
+    local_b, local_j = sorted(ref_b), sorted(ref_j)
+    mine_b = np.array([[bodies[k][n] for n in local_b] for k in blades], dtype=int)
+    mine_j = np.array([[joints[k][n] for n in local_j] for k in blades], dtype=int)
+    mine_j = mine_j.reshape(len(blades), len(local_j))
+    return blades, local_b, mine_b, local_j, mine_j
+
+
+@functools.lru_cache(maxsize=32)
+def _by_name(names: tuple[str, ...]) -> dict[str, int]:
+    return {n: j for j, n in enumerate(names)}
 
 
 def model_asymmetry(model: mujoco.MjModel) -> str:
@@ -281,46 +342,34 @@ def model_asymmetry(model: mujoco.MjModel) -> str:
     placements need no check: a blade's root is placed by its azimuth, and
     the placements inboard are local.
     """
-    body_names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, i) or ""
-                  for i in range(model.nbody)]
-    joint_names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) or ""
-                   for j in range(model.njnt)]
-    bodies, joints = _per_blade(body_names), _per_blade(joint_names)
-    by_name = {n: j for j, n in enumerate(joint_names)}
-    if len(bodies) < 2:
-        return "fewer than two blades"
-    first = min(bodies)
-    ref_b, ref_j = bodies[first], joints.get(first, {})
-    for k in sorted(bodies):
-        if set(bodies[k]) != set(ref_b) or set(joints.get(k, {})) != set(ref_j):
-            return f"blade {k} has other bodies or joints than blade {first}"
-        local_b = sorted(ref_b)
-        mine = np.array([bodies[k][n] for n in local_b], dtype=int)
-        ref = np.array([ref_b[n] for n in local_b], dtype=int)
-        for what, arr in (("mass", model.body_mass), ("inertia", model.body_inertia),
-                          ("centre of mass", model.body_ipos),
-                          ("inertia frame", model.body_iquat)):
-            bad = _differs(arr[mine], arr[ref])
-            if bad.any():
-                return (f"blade {k} body {local_b[int(np.argmax(bad))]}: {what} differs from "
-                        f"blade {first}")
-        local_j = sorted(ref_j)
-        if not local_j:
-            continue
-        mine = np.array([joints[k][n] for n in local_j], dtype=int)
-        ref = np.array([ref_j[n] for n in local_j], dtype=int)
-        dm, dr = model.jnt_dofadr[mine], model.jnt_dofadr[ref]
-        qm, qr = model.jnt_qposadr[mine], model.jnt_qposadr[ref]
-        for what, a, b in (("spring", model.jnt_stiffness[mine], model.jnt_stiffness[ref]),
-                           ("spring reference", model.qpos_spring[qm], model.qpos_spring[qr]),
-                           ("damping", model.dof_damping[dm], model.dof_damping[dr]),
-                           ("armature", model.dof_armature[dm], model.dof_armature[dr]),
-                           ("axis", model.jnt_axis[mine], model.jnt_axis[ref]),
-                           ("position", model.jnt_pos[mine], model.jnt_pos[ref])):
-            bad = _differs(np.asarray(a), np.asarray(b))
-            if bad.any():
-                return (f"blade {k} joint {local_j[int(np.argmax(bad))]}: {what} differs from "
-                        f"blade {first}")
+    body_names = object_names(model, mujoco.mjtObj.mjOBJ_BODY)
+    joint_names = object_names(model, mujoco.mjtObj.mjOBJ_JOINT)
+    by_name = _by_name(joint_names)
+    tables = _blade_tables(body_names, joint_names)
+    if isinstance(tables, str):
+        return tables
+    blades, local_b, mine_b, local_j, mine_j = tables
+    first = blades[0]
+    dm, qm = model.jnt_dofadr[mine_j], model.jnt_qposadr[mine_j]
+    checks = [("body", local_b, what, arr[mine_b]) for what, arr in (
+        ("mass", model.body_mass), ("inertia", model.body_inertia),
+        ("centre of mass", model.body_ipos), ("inertia frame", model.body_iquat))]
+    if local_j:
+        checks += [("joint", local_j, what, np.asarray(arr)) for what, arr in (
+            ("spring", model.jnt_stiffness[mine_j]),
+            ("spring reference", model.qpos_spring[qm]),
+            ("damping", model.dof_damping[dm]), ("armature", model.dof_armature[dm]),
+            ("axis", model.jnt_axis[mine_j]), ("position", model.jnt_pos[mine_j]))]
+    for kind, local, what, arr in checks:
+        # All blades at once against the first: (blades, objects, ...).
+        n_b, n_o = arr.shape[:2]
+        bad = _differs(arr.reshape(n_b * n_o, -1),
+                       np.broadcast_to(arr[:1], arr.shape).reshape(n_b * n_o, -1),
+                       scale_of=arr[0]).reshape(n_b, n_o)
+        if bad.any():
+            k, o = np.argwhere(bad)[0]
+            return (f"blade {blades[k]} {kind} {local[o]}: {what} differs from "
+                    f"blade {first}")
     for a in range(model.nu):
         # Actuators (a lag damper as a servo) on blade joints would need
         # their own comparison; rotorsim's blades have none.

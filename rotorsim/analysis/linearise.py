@@ -30,12 +30,21 @@ frequencies of the Princeton blade).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from types import SimpleNamespace
 from typing import Any
 
 import mujoco
 import numpy as np
 
-from rotorsim.analysis.cyclic import Cyclic, cyclic_layout, model_asymmetry
+from rotorsim.analysis.companion import (
+    blade0_columns,
+    companion,
+    critical_scale,
+    full_velocity_rows,
+    residual_force,
+    smooth_vel,
+)
+from rotorsim.analysis.cyclic import Cyclic, cyclic_layout, model_asymmetry, object_names
 from rotorsim.analysis.equilibrium import Equilibrium, drive_dof, state_data
 
 __all__ = ["LINEARISATIONS", "LINEARISE_DT", "LinearSystem", "linearise"]
@@ -86,6 +95,10 @@ class LinearSystem:
         then work per nodal diameter (:mod:`rotorsim.analysis.cyclic`).
     cyclic_note : str
         Why ``cyclic`` is None ("" when it is not).
+    differenced : str
+        ``analytic_vel``: which DOFs were differenced on which model (with a
+        symmetry, blade 0's on its one-blade companion where the model has
+        one: :mod:`rotorsim.analysis.companion`); "" for the other paths.
     """
 
     speed_hz: float
@@ -103,6 +116,7 @@ class LinearSystem:
     accel_v: np.ndarray | None = None
     cyclic: Cyclic | None = None
     cyclic_note: str = ""
+    differenced: str = ""
 
     @property
     def n_dof(self) -> int:
@@ -145,28 +159,8 @@ class LinearSystem:
 
 
 def _dof_names(model: mujoco.MjModel, keep: np.ndarray) -> tuple[str, ...]:
-    return tuple(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, int(model.dof_jntid[i]))
-                 for i in keep)
-
-
-def _smooth_vel(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
-    """d(qfrc_smooth)/dqvel (nv x nv) [N s/m, N m s/rad], MuJoCo's analytic qDeriv.
-
-    The bindings do not expose ``mjd_smooth_vel``; the implicit integrator
-    calls it (with the Coriolis terms, ``flg_bias = 1``; ``implicitfast``
-    drops them) and leaves the result in ``data.qDeriv``. The step itself
-    advances ``data``, which the caller resets.
-    """
-    saved, time = model.opt.integrator, data.time
-    model.opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICIT
-    try:
-        mujoco.mj_implicit(model, data)
-    finally:
-        model.opt.integrator = saved
-        data.time = time
-    deriv = np.zeros((model.nv, model.nv))
-    mujoco.mju_sparse2dense(deriv, data.qDeriv, model.D_rownnz, model.D_rowadr, model.D_colind)
-    return deriv
+    joints = object_names(model, mujoco.mjtObj.mjOBJ_JOINT)
+    return tuple(joints[j] for j in model.dof_jntid[keep])
 
 
 def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
@@ -177,7 +171,8 @@ def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
     ``data`` is at the equilibrium (``state_data``) on entry and on return.
     Returns ``accel_q`` (da/dq, finite differences), ``accel_v`` (da/dv =
     M^-1 qDeriv, analytic), ``stiffness`` and ``damping`` (K = -dG/dq and
-    C = -qDeriv, the second-order form with the drive prescribed) and ``mass``.
+    C = -qDeriv, the second-order form with the drive prescribed), ``mass``
+    and the cyclic symmetry used.
     """
     # Constraint forces would depend on q and v through the solver, and are
     # in neither qDeriv nor the force differenced below; rotorsim models
@@ -188,34 +183,38 @@ def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
     nv = model.nv
     full = np.zeros((nv, nv))
     mujoco.mj_fullM(model, data, full)
-    acc = data.qacc.copy()
-    deriv = _smooth_vel(model, data)
     # M(q) a = F(q, v) gives da/dq = M^-1 d(F - M(q) a*)/dq at a* = qacc(eq):
     # the residual force G(q) = F(q) - M(q) a* needs no mass matrix or
     # factorisation, the position stage's expensive part (dense for a chain).
-    data.qacc[:] = acc
+    state = SimpleNamespace(qpos=eq.qpos, qvel=eq.qvel)
 
     def rows_of(dofs: np.ndarray) -> np.ndarray:
         out = np.zeros((len(dofs), nv))
         dq = np.zeros(nv)
         for row, j in enumerate(dofs):
             dq[j] = eps
-            plus = _residual_force(model, data, eq, dq, 1.0)
+            plus = residual_force(model, data, state, dq, 1.0)
             if centered:
-                out[row] = (plus - _residual_force(model, data, eq, dq, -1.0)) / (2.0 * eps)
+                out[row] = (plus - residual_force(model, data, state, dq, -1.0)) / (2.0 * eps)
             else:
-                out[row] = (plus - _residual_force(model, data, eq, dq, 0.0)) / eps
+                out[row] = (plus - residual_force(model, data, state, dq, 0.0)) / eps
             dq[j] = 0.0
         return out
 
     cyc, note = (None, "not asked for") if cyclic is False else _symmetry(model)
-    dgdq = np.zeros((keep.size, nv))
+    how = "every DOF differenced on the full model"
+    dfdv = None
     if cyc is None:
-        dgdq[:] = rows_of(keep)
+        dgdq = rows_of(keep)
     else:
-        dgdq, cyc, note = _cyclic_rows(cyc, keep, rows_of)
+        dgdq, dfdv, cyc, note, how = _cyclic_columns(model, data, state, eq, cyc, keep, eps,
+                                                     centered, rows_of, full)
     if cyclic is True and cyc is None:
         raise ValueError(f"cyclic=True, but the rotor has no cyclic symmetry: {note}")
+    if dfdv is None:
+        data.qpos[:], data.qvel[:] = eq.qpos, eq.qvel
+        mujoco.mj_forward(model, data)
+        dfdv = np.ascontiguousarray(smooth_vel(model, data).T[keep])
     # Back at the equilibrium, so that data.qLD factorises M there.
     data.qpos[:], data.qvel[:] = eq.qpos, eq.qvel
     mujoco.mj_forwardSkip(model, data, mujoco.mjtStage.mjSTAGE_NONE, 1)
@@ -223,7 +222,6 @@ def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
     # and qDeriv's columns (the rows of its transpose), so the results are
     # the columns of da/dq and da/dv. The full M keeps the drive's huge
     # armature in, as the transition path does.
-    dfdv = np.ascontiguousarray(deriv.T[keep])
     sol_q, sol_v = np.zeros((keep.size, nv)), np.zeros((keep.size, nv))
     if cyc is None:
         mujoco.mj_solveM(model, data, sol_q, dgdq)
@@ -237,9 +235,69 @@ def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
             "accel_v": np.ascontiguousarray(sol_v.T[keep]),
             "stiffness": -np.ascontiguousarray(dgdq[:, keep].T),
             "damping": -np.ascontiguousarray(dfdv[:, keep].T),
-            "mass": full[np.ix_(keep, keep)].copy(),
+            "mass": full[keep][:, keep],
             "cyclic": None if cyc is None else _restrict(cyc, keep),
-            "cyclic_note": note}
+            "cyclic_note": note, "differenced": how}
+
+
+def _cyclic_columns(model: mujoco.MjModel, data: mujoco.MjData, state: SimpleNamespace,
+                    eq: Equilibrium, cyc: Cyclic, keep: np.ndarray, eps: float,
+                    centered: bool, rows_of: Any, mass: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray | None, Cyclic | None, str, str]:
+    """dG/dq and dG/dv rows of ``keep`` with blade 0's from its companion where it has one.
+
+    Returns the two (dG/dv None where it is left to qDeriv on the full
+    model), the symmetry (None if dropped), why it was dropped, and how
+    blade 0's columns were found.
+    """
+    comp = companion(model, cyc.n_blades)
+    if comp is None:
+        dgdq, cyc, note = _cyclic_rows(cyc, keep, rows_of)
+        return dgdq, None, cyc, note, "blade 0, hub and support differenced on the full model"
+    blade0 = set(int(i) for i in cyc.index[0])
+    omega = eq.omega
+    cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+    def split(dofs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        mine = np.array([j in blade0 for j in dofs], dtype=bool)
+        return mine, dofs[mine]
+
+    def direct_q(dofs: np.ndarray) -> np.ndarray:
+        mine, on_blade = split(dofs)
+        out = np.zeros((dofs.size, model.nv))
+        out_q, out_v = blade0_columns(comp, model, data, state, on_blade, eps, centered)
+        cache[0] = (on_blade, out_v)
+        out[mine] = out_q
+        out[~mine] = rows_of(dofs[~mine])
+        return out
+
+    def rows_of_v(dofs: np.ndarray) -> np.ndarray:
+        return full_velocity_rows(model, data, state, dofs, omega)
+
+    def direct_v(dofs: np.ndarray) -> np.ndarray:
+        mine, on_blade = split(dofs)
+        out = np.zeros((dofs.size, model.nv))
+        done, out_v = cache[0]
+        if not np.array_equal(done, on_blade):
+            raise AssertionError("companion rows asked for other DOFs than differenced")
+        out[mine] = out_v
+        out[~mine] = rows_of_v(dofs[~mine])
+        return out
+
+    dgdq, sym, note = _cyclic_rows(cyc, keep, rows_of, direct=direct_q)
+    if sym is None:
+        return dgdq, None, None, note, "every DOF differenced on the full model"
+    k_diag = np.zeros(cyc.size)
+    row_of = np.full(cyc.size, -1, dtype=int)
+    row_of[keep] = np.arange(keep.size)
+    k_diag[keep] = np.abs(dgdq[row_of[keep], keep])
+    scale = critical_scale(k_diag, np.diag(mass), omega)
+    dfdv, sym_v, note_v = _cyclic_rows(sym, keep, rows_of_v, direct=direct_v, scale=scale)
+    if sym_v is None:
+        # The velocity terms break the symmetry: qDeriv of the full model.
+        return dgdq, None, None, note_v, "every DOF differenced on the full model"
+    return dgdq, dfdv, sym, "", ("blade 0 on its one-blade companion, hub and support on "
+                                 "the full model")
 
 
 #: Largest difference between an entry dG_i/dq_j of a finite-differenced
@@ -266,50 +324,73 @@ def _restrict(cyc: Cyclic, keep: np.ndarray) -> Cyclic:
                   int(keep.size), cyc.sign)
 
 
-def _cyclic_rows(cyc: Cyclic, keep: np.ndarray, rows_of: Any
-                 ) -> tuple[np.ndarray, Cyclic | None, str]:
-    """dG/dq rows of the DOFs ``keep``, blades 1 ... N-1 from blade 0's by the symmetry.
+def _cyclic_rows(cyc: Cyclic, keep: np.ndarray, rows_of: Any, *, direct: Any = None,
+                 scale: np.ndarray | None = None) -> tuple[np.ndarray, Cyclic | None, str]:
+    """Rows (d/dx_j of G) of the DOFs ``keep``, blades 1 ... N-1 from blade 0's by the symmetry.
 
-    ``rows_of(dofs)`` differences the rows of ``dofs``. Blade k's root DOF
-    (and blade 1's tip) are differenced as well and must match blade 0's
-    turned by P^k, for one sense of turning; else every row is differenced
-    and the symmetry is dropped (with the reason).
+    ``rows_of(dofs)`` differences the rows of ``dofs`` on the full model;
+    ``direct(dofs)`` (default ``rows_of``) gives those of blade 0, hub and
+    support. Blade k's root DOF (and blade 1's tip) are differenced as well
+    and must match blade 0's turned by P^k, for one sense of turning; with
+    ``direct`` given, blade 0's root and tip must match their full-model
+    rows too. Each entry (i, j) is measured against sqrt(s_i s_j), ``scale``
+    (default: the diagonal |dG_i/dx_i|). If a check fails, every row is
+    differenced on the full model and the symmetry is dropped (with the
+    reason).
     """
     index, n_b = cyc.index, cyc.n_blades
     row_of = np.full(cyc.size, -1, dtype=int)
     row_of[keep] = np.arange(keep.size)
     others = set(int(i) for i in index[1:].ravel())
-    direct = np.array([j for j in keep if int(j) not in others], dtype=int)
+    direct_dofs = np.array([j for j in keep if int(j) not in others], dtype=int)
     out = np.zeros((keep.size, cyc.size))
-    out[row_of[direct]] = rows_of(direct)
+    out[row_of[direct_dofs]] = (rows_of if direct is None else direct)(direct_dofs)
     checks = [(b, 0) for b in range(1, n_b)] + [(1, index.shape[1] - 1)]
-    measured = rows_of(np.array([index[b, j] for b, j in checks], dtype=int))
+    own = [(0, 0), (0, index.shape[1] - 1)] if direct is not None else []
+    measured = rows_of(np.array([index[b, j] for b, j in checks + own], dtype=int))
     # Each entry dG_i/dq_j is measured against sqrt(|K_ii K_jj|), the
     # diagonal stiffnesses (blade 0's for every blade): the stiff axial
     # springs make a row's norm 1e9 times its lag-coupling entries, which
     # must match too. The drive (struck later) is left out.
-    diag = np.zeros(cyc.size)
-    diag[direct] = np.abs(out[row_of[direct], direct])
+    if scale is None:
+        diag = np.zeros(cyc.size)
+        diag[direct_dofs] = np.abs(out[row_of[direct_dofs], direct_dofs])
+    else:
+        diag = np.asarray(scale, dtype=float).copy()
     for b in range(1, n_b):
         diag[index[b]] = diag[index[0]]
     outputs = np.zeros(cyc.size, dtype=bool)
     outputs[keep] = True
     diag = np.maximum(diag, 1e-300)
+
+    def error(pred: np.ndarray, row: np.ndarray, dof: int) -> float:
+        return float(np.max((np.abs(pred - row) / np.sqrt(diag * diag[dof]))[outputs]))
+
+    def everything(why: str) -> tuple[np.ndarray, None, str]:
+        rest = np.array(sorted(others), dtype=int)
+        out[row_of[rest]] = rows_of(rest)
+        if direct is not None:
+            out[row_of[direct_dofs]] = rows_of(direct_dofs)
+        return out, None, why + ": every DOF differenced"
+
+    own_err = max((error(out[row_of[index[0, j]]], row, index[0, j])
+                   for (_, j), row in zip(own, measured[len(checks):], strict=True)),
+                  default=0.0)
+    if own_err > _CYCLIC_CHECK_RTOL:
+        return everything(f"blade 0's rows from its one-blade companion differ from the full "
+                          f"model's (relative {own_err:.2g})")
     worst, chosen = np.inf, None
     for sign in (1.0, -1.0):
         c = cyc.with_sign(sign)
         err = 0.0
-        for (b, j), row in zip(checks, measured, strict=True):
+        for (b, j), row in zip(checks, measured, strict=False):
             pred = c.shift_rows(out[row_of[index[0, j]]][None, :], b)[0]
-            scale = np.sqrt(diag * diag[index[b, j]])
-            err = max(err, float(np.max((np.abs(pred - row) / scale)[outputs])))
+            err = max(err, error(pred, row, index[b, j]))
         if err < worst:
             worst, chosen = err, c
     if chosen is None or worst > _CYCLIC_CHECK_RTOL:
-        rest = np.array(sorted(others), dtype=int)
-        out[row_of[rest]] = rows_of(rest)
-        return out, None, (f"the other blades' differenced rows differ from blade 0's turned "
-                           f"by the symmetry (relative {worst:.2g}): every DOF differenced")
+        return everything(f"the other blades' differenced rows differ from blade 0's turned "
+                          f"by the symmetry (relative {worst:.2g})")
     src = out[row_of[index[0]]]
     for b in range(1, n_b):
         out[row_of[index[b]]] = chosen.shift_rows(src, b)
@@ -330,29 +411,6 @@ def _cyclic_solve(model: mujoco.MjModel, data: mujoco.MjData, cyc: Cyclic, keep:
     src = out[row_of[cyc.index[0]]]
     for b in range(1, cyc.n_blades):
         out[row_of[cyc.index[b]]] = cyc.shift_rows(src, b)
-
-
-def _residual_force(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
-                    dq: np.ndarray, scale: float) -> np.ndarray:
-    """G = qfrc_passive + qfrc_actuator + qfrc_applied - (M a + bias) [N, N m] at q* + scale dq.
-
-    Only the stages G depends on are run (kinematics, com, tendons,
-    transmission, velocities, passive and actuator forces, RNE with the
-    acceleration in ``data.qacc``): no mass matrix, no factorisation.
-    """
-    data.qpos[:] = eq.qpos
-    if scale:
-        mujoco.mj_integratePos(model, data.qpos, dq, scale)
-    data.qvel[:] = eq.qvel
-    mujoco.mj_kinematics(model, data)
-    mujoco.mj_comPos(model, data)
-    mujoco.mj_tendon(model, data)
-    mujoco.mj_transmission(model, data)
-    mujoco.mj_fwdVelocity(model, data)
-    mujoco.mj_fwdActuation(model, data)
-    inertial = np.empty(model.nv)
-    mujoco.mj_rne(model, data, 1, inertial)
-    return data.qfrc_passive + data.qfrc_actuator + data.qfrc_applied - inertial
 
 
 def linearise(

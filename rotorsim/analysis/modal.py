@@ -249,23 +249,27 @@ def eigen(lin: LinearSystem, n_want: int, eigen_method: str = "exact") -> EigenS
         return dataclasses.replace(sol, eigenvalues=np.log(z) / lin.dt)
     if eigen_method != "exact":
         raise ValueError(f"eigen_method must be 'exact' or 'log', got {eigen_method!r}")
-    state = lin.state_matrix()
-    blocks = _blocks(lin, state)
+    blocks = _blocks(lin)
     if blocks is not None:
         return _block_eigen(blocks, n_want)
+    state = lin.state_matrix()
     conservative = None
     if 2 * lin.n_dof <= DENSE_LIMIT:
         conservative = gyroscopic(lin.mass, state, lin.n_dof, n_want)
     return lowest_modes(state, lin.n_dof, n_want, conservative=conservative)
 
 
-def _blocks(lin: LinearSystem, state: np.ndarray) -> list | None:
+def _blocks(lin: LinearSystem) -> list | None:
     """The per-nodal-diameter systems of ``lin`` where it has cyclic symmetry, else None."""
     if lin.cyclic is None:
         return None
-    n = lin.n_dof
+    if lin.accel_q is not None and lin.accel_v is not None:
+        accel_q, accel_v = lin.accel_q, lin.accel_v
+    else:
+        state, n = lin.state_matrix(), lin.n_dof
+        accel_q, accel_v = state[n:, :n], state[n:, n:]
     # analytic_vel with a symmetry made blades 1 ... N-1 from blade 0 by P.
-    blocks, _ = split_blocks(lin.cyclic, lin.mass, state[n:, :n], state[n:, n:],
+    blocks, _ = split_blocks(lin.cyclic, lin.mass, accel_q, accel_v,
                              blade_columns_symmetric=lin.linearisation == "analytic_vel")
     return blocks
 
@@ -324,10 +328,9 @@ def rightmost_eigenvalues(lin: LinearSystem, count: int = 1) -> np.ndarray:
     block's ``count`` rightmost holds the system's), else from the whole
     state matrix (:func:`rotorsim.common.eigsolve.rightmost`).
     """
-    state = lin.state_matrix()
-    blocks = _blocks(lin, state)
+    blocks = _blocks(lin)
     if blocks is None:
-        return rightmost(state, lin.n_dof, count).eigenvalues
+        return rightmost(lin.state_matrix(), lin.n_dof, count).eigenvalues
     parts = []
     for b in blocks:
         if b.complex:
@@ -347,7 +350,12 @@ def rightmost_eigenvalues(lin: LinearSystem, count: int = 1) -> np.ndarray:
 
 def _quadratic(vec: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     """Re(v^H X v) of each row v of ``vec`` (a matrix product, not a 3-operand einsum)."""
-    return ((vec.conj() @ matrix) * vec).sum(axis=1).real
+    if np.iscomplexobj(matrix) or not np.iscomplexobj(vec):
+        return ((vec.conj() @ matrix) * vec).sum(axis=1).real
+    # Re(v^H X v) = a X a + b X b for v = a + ib and a real X: two real
+    # products instead of a complex copy of X (4 MB on the 4 x 32 rotor).
+    re, im = np.ascontiguousarray(vec.real), np.ascontiguousarray(vec.imag)
+    return ((re @ matrix) * re).sum(axis=1) + ((im @ matrix) * im).sum(axis=1)
 
 
 def label_eigenpairs(lin: LinearSystem, lam: np.ndarray, vec: np.ndarray, *,

@@ -24,6 +24,7 @@ from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.analysis.linearise import linearise
 from rotorsim.analysis.modal import modes
 from rotorsim.blas import one_blas_thread
+from rotorsim.build.sources import load_model
 from rotorsim.common.modes import Modes, Timing
 from rotorsim.errors import AnalysisError, SweepError
 from rotorsim.progress import progress_bar
@@ -73,7 +74,7 @@ _MODELS: dict[str, mujoco.MjModel] = {}
 def _model(xml: str) -> mujoco.MjModel:
     if xml not in _MODELS:
         _MODELS.clear()  # one model at a time: sweeps do not interleave models
-        _MODELS[xml] = mujoco.MjModel.from_xml_string(xml)
+        _MODELS[xml] = load_model(xml)
     return _MODELS[xml]
 
 
@@ -134,7 +135,7 @@ def local_solver(xml: str, n_modes: int) -> Callable[[list[float]], list[Modes |
     For the few extra speeds of refinements (tracking, resonances), where a
     process pool would cost more than it saves.
     """
-    model = mujoco.MjModel.from_xml_string(xml)
+    model = load_model(xml)
 
     def solve(speeds: list[float]) -> list[Modes | FailedSpeed]:
         with one_blas_thread():
@@ -218,7 +219,7 @@ def sweep(
             if own:
                 pool.shutdown(wait=False, cancel_futures=True)
         return results
-    compiled = mujoco.MjModel.from_xml_string(model) if isinstance(model, str) else model
+    compiled = load_model(model) if isinstance(model, str) else model
     with one_blas_thread():
         for c in chunks:
             results.extend(_walk(compiled, c, n_modes))

@@ -22,7 +22,6 @@ its hinges; :mod:`rotorsim.build.discretise` works out the bodies and joints
 
 from __future__ import annotations
 
-import hashlib
 import itertools
 import math
 import re
@@ -47,6 +46,7 @@ from rotorsim.build.discretise import (
     uniform_span,
 )
 from rotorsim.build.physics import hub_stiffness, rigid_inertia
+from rotorsim.build.sources import fingerprint, load_model
 from rotorsim.spec import HUB_DOFS, BladeSpec, RotorSpec
 
 __all__ = [
@@ -356,7 +356,7 @@ def build_model(rotor: RotorSpec, **kwargs: float) -> mujoco.MjModel:
     so that the model analysed is exactly the one written to ``mjcf/``, shown
     in the viewer and attached to logs (MJCF stores 6 significant digits).
     """
-    return mujoco.MjModel.from_xml_string(to_xml(rotor, **kwargs))
+    return load_model(to_xml(rotor, **kwargs))
 
 
 def _turn(k: int, n: int, half: bool = False) -> tuple[float, float]:
@@ -407,17 +407,6 @@ def to_xml(rotor: RotorSpec, **kwargs: float) -> str:
         if count != 1:
             raise RuntimeError(f"blade{k}'s frame not found in the MJCF")
     return text
-
-
-def fingerprint(model: mujoco.MjModel) -> str:
-    """Short SHA-256 of everything that defines a compiled model's dynamics."""
-    h = hashlib.sha256()
-    for name in ("qpos0", "body_mass", "body_inertia", "body_pos", "body_quat", "body_ipos",
-                 "body_iquat", "jnt_stiffness", "jnt_stiffnesspoly", "jnt_axis", "jnt_pos",
-                 "dof_armature", "dof_damping", "jnt_type", "body_parentid"):
-        h.update(np.ascontiguousarray(getattr(model, name)).tobytes())
-    h.update(np.array([model.opt.timestep, model.opt.integrator]).tobytes())
-    return h.hexdigest()[:16]
 
 
 def _zigzag(k: float, inertia: float, beta: float, damped: bool) -> float:

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import mujoco
 
 from rotorsim.build.builder import to_xml
+from rotorsim.build.sources import load_model
 from rotorsim.spec import RotorSpec
 
 __all__ = ["Rotor", "RotorLike", "as_rotor", "model_of", "spec_of"]
@@ -42,7 +43,7 @@ class Rotor:
     def from_spec(cls, spec: RotorSpec) -> Rotor:
         """Build the MJCF and compile it (the model is loaded from the XML text)."""
         xml = to_xml(spec)
-        return cls(spec=spec, xml=xml, model=mujoco.MjModel.from_xml_string(xml))
+        return cls(spec=spec, xml=xml, model=load_model(xml))
 
     @property
     def name(self) -> str:

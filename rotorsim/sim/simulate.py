@@ -40,6 +40,7 @@ import numpy as np
 from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.build import fingerprint, omega_max_estimate, sim_timestep, to_xml
 from rotorsim.build.rotor import Rotor, RotorLike, spec_of
+from rotorsim.build.sources import load_model
 from rotorsim.progress import ProgressBar
 from rotorsim.sim.discretisation import SIM_MODELS, SimDiscretisation, sim_discretisation
 from rotorsim.sim.lineargrowth import LinearGrowth, linear_growth, skipped
@@ -584,7 +585,7 @@ def simulate(
     # Before the log opens: a speed without an equilibrium leaves no file.
     eq = equilibrium(mjm, plan.speed_hz) if plan.start == "equilibrium" else None
     # Compiled afresh from the same MJCF: the analysis never touches the run's model.
-    lin = linear_growth(mujoco.MjModel.from_xml_string(xml), plan.speed_hz) if linear else \
+    lin = linear_growth(load_model(xml), plan.speed_hz) if linear else \
         skipped(plan.speed_hz)
     extra = {"sim_model": disc.model, "sim_discretisation": json.dumps(disc.to_dict()),
              **lin.metadata()}
