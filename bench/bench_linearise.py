@@ -8,9 +8,11 @@ of any finite-difference linearisation, measured in the same run -- and the
 time of the ``analytic_vel`` linearisation (analytic velocity derivatives,
 differences in q only, the default) against the ``transition`` one, timed
 alternately in the same run, with its largest relative frequency change.
-A last table gives the per-speed cost of the 4 x 32 rotor over the 32-body
-blade (target <= 4) with the cyclic symmetry (default: blade 0 and hub
-differenced, solved per nodal diameter) and without it (``cyclic=False``).
+A last table gives the per-speed cost (equilibrium, linearisation, 20 modes)
+of the 4 x 32 rotor over the 32-body blade (target <= 4), timed in turn in
+one loop, with the cyclic symmetry (default: blade 0 differenced on its
+one-blade companion, solved per nodal diameter) and without it
+(``cyclic=False``).
 
     python bench/bench_linearise.py [--repeat N]
 """
@@ -69,9 +71,7 @@ def bench(name: str, rotor, repeat: int) -> dict:
 
     t_evals, _ = _median(evals, repeat)
     model.opt.timestep, model.opt.integrator = saved
-    t_full = _median(lambda: modes(linearise(model, equilibrium(model, SPEED_HZ),
-                                             cyclic=False), 20), repeat)[0]
-    return {"full": t_eq + t_full, "case": name, "nv": model.nv, "eq": t_eq, "lin": t_lin,
+    return {"case": name, "nv": model.nv, "eq": t_eq, "lin": t_lin,
             "eig": t_eig,
             "total": t_eq + t_lin + t_eig, "evals": t_evals, "ratio": t_lin / t_evals,
             "old": statistics.median(t_old), "new": statistics.median(t_new),
@@ -110,14 +110,27 @@ def main() -> None:
     print("target: total <= 50 ms per speed for 32 bodies; lin/evals ~2 means centred "
           "differences (4 nv + 1 evaluations) at the cost of plain model evaluations")
     print()
-    blade, rotor = rows[0], rows[-1]
-    print(f"{'per speed, defaults':<34} {'ms':>8} {'/ 32-body blade':>16}")
-    print(f"{'32-body blade':<34} {1e3 * blade['total']:>8.1f} {1.0:>16.2f}")
-    print(f"{'4 x 32 rotor, cyclic (default)':<34} {1e3 * rotor['total']:>8.1f} "
-          f"{rotor['total'] / blade['total']:>16.2f}")
-    print(f"{'4 x 32 rotor, cyclic=False':<34} {1e3 * rotor['full']:>8.1f} "
-          f"{rotor['full'] / blade['total']:>16.2f}")
+    # The ratio from one interleaved loop: blade, rotor, rotor without the
+    # symmetry, in turn, so that the shared cores' drifting load hits all.
+    models = [build_model(princeton_blade(n_bodies=32)), build_model(princeton_rotor())]
+    t_blade, t_rotor, t_full = [], [], []
+    with threadpoolctl.threadpool_limits(args.threads):
+        for _ in range(max(3, 3 * args.repeat)):
+            t_blade.append(_median(lambda: _per_speed(models[0]), 1)[0])
+            t_rotor.append(_median(lambda: _per_speed(models[1]), 1)[0])
+            t_full.append(_median(lambda: _per_speed(models[1], cyclic=False), 1)[0])
+    blade, rotor, full = (statistics.median(t) for t in (t_blade, t_rotor, t_full))
+    print(f"per speed, defaults (median of {len(t_blade)} interleaved runs)")
+    print(f"{'':<34} {'ms':>8} {'/ 32-body blade':>16}")
+    print(f"{'32-body blade':<34} {1e3 * blade:>8.1f} {1.0:>16.2f}")
+    print(f"{'4 x 32 rotor, cyclic (default)':<34} {1e3 * rotor:>8.1f} {rotor / blade:>16.2f}")
+    print(f"{'4 x 32 rotor, cyclic=False':<34} {1e3 * full:>8.1f} {full / blade:>16.2f}")
     print("target: the rotor <= 4x the blade")
+
+
+def _per_speed(model: mujoco.MjModel, cyclic: bool | None = None) -> None:
+    """Equilibrium, linearisation and 20 modes at SPEED_HZ: what a fan does per speed."""
+    modes(linearise(model, equilibrium(model, SPEED_HZ), cyclic=cyclic), 20)
 
 
 if __name__ == "__main__":

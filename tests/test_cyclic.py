@@ -226,3 +226,51 @@ def test_cli_no_cyclic_gives_the_full_path_and_the_same_modes(capsys):
     np.testing.assert_allclose([m["frequency_hz"] for m in with_sym["modes"]],
                                [m["frequency_hz"] for m in without["modes"]],
                                rtol=FREQ_RTOL, atol=0.0)
+
+
+def test_gyroscopic_shift_closed_form():
+    """A whirling mass in the rotating frame above its frequency: K < 0, held by Coriolis.
+
+    m z'' + 2 i Omega m z' + (k - m Omega^2) z = 0 (z = x + i y) has
+    lambda = i (-Omega +- sqrt(k/m)) exactly: the fixed frame's +-omega_0,
+    seen turning at Omega.
+    """
+    from rotorsim.common.eigsolve import gyroscopic
+
+    m, k, omega = 2.0, 50.0, 9.0  # omega_0 = 5 rad/s < Omega
+    mass = np.array([[m + 0j]])
+    state = np.array([[0, 1], [-(k - m * omega**2) / m, -2j * omega]], dtype=complex)
+    assert gyroscopic(mass, state, 1, 1) is None  # K < 0 and no shift offered
+    # K_s = k - m (Omega + s)^2: definite for s near -Omega only.
+    assert gyroscopic(mass, state, 1, 1, shifts=(0.1, omega)) is None
+    sol = gyroscopic(mass, state, 1, 1, shifts=(0.1, -omega))
+    assert sol is not None and "K indefinite" in sol.notes[0]
+    # Both roots lie below 0; one per side of 0 is asked for (k = n = 1): the
+    # nearest, -Omega + omega_0, and completeness claimed only inside it.
+    np.testing.assert_allclose(sol.eigenvalues.imag, [-omega + math.sqrt(k / m)],
+                               rtol=1e-12, atol=0)
+    assert np.all(sol.eigenvalues.real == 0.0)
+    assert sol.complete_below <= omega + math.sqrt(k / m)
+
+
+@pytest.mark.parametrize("speed", [3.0, 4.0])
+def test_indefinite_k1_block_solved_as_shifted_hermitian(soft8, speed):
+    """Above the soft hub's frequency the K = 1 block's K is indefinite; a frame shift
+    makes it definite (proof of neutral stability) and the Hermitian solver agrees with
+    the dense solution of the whole system."""
+    full, cyc = _pair(soft8, speed)
+    m_cyc, m_full = modes(cyc, 24), modes(full, 24)
+    assert any("K=1: K indefinite" in n for n in m_cyc.solver_notes)
+    np.testing.assert_allclose(m_cyc.frequencies_hz, m_full.frequencies_hz, rtol=FREQ_RTOL,
+                               atol=0.0)
+    assert np.all(m_cyc.growth_rates_per_s == 0.0)
+    np.testing.assert_allclose(m_full.growth_rates_per_s, 0.0, rtol=0.0, atol=GROWTH_ATOL)
+
+
+def test_unstable_k1_block_keeps_the_dense_solver(soft8):
+    """In the ground-resonance band no shift is definite: the dense solver, and growth."""
+    lin = linearise(soft8, equilibrium(soft8, 5.0))
+    m = modes(lin, 24)
+    assert not any("indefinite" in n for n in m.solver_notes)
+    assert "K=1: dense" in m.solver_notes[0]
+    assert np.max(m.growth_rates_per_s) > 0.5

@@ -157,6 +157,15 @@ class Cyclic:
     def blocks(self) -> list[tuple[int, scipy.sparse.csc_matrix]]:
         """Orthonormal bases (size x m_K) of the nodal-diameter subspaces, K = 0 ... N/2.
 
+        Built once per layout (a fan asks at every speed); the layout's bases
+        are shared, so do not modify them. See :meth:`_blocks_uncached`.
+        """
+        return _blocks(np.asarray(self.index, dtype=np.int64).tobytes(), self.index.shape,
+                       self.pairs, self.size, self.sign)
+
+    def _blocks_uncached(self) -> list[tuple[int, scipy.sparse.csc_matrix]]:
+        """Orthonormal bases (size x m_K) of the nodal-diameter subspaces, K = 0 ... N/2.
+
         K = 0 (real): the collective blade motion and the non-paired hub and
         support DOFs. K = N/2 (N even, real): the alternating combination
         (with the pairs when N = 2, which turns them by pi). 0 < K < N/2
@@ -220,6 +229,14 @@ class Cyclic:
             vx, vy = out[:, x].copy(), out[:, y].copy()
             out[:, x], out[:, y] = c * vx - s * vy, s * vx + c * vy
         return out
+
+
+@functools.lru_cache(maxsize=16)
+def _blocks(index: bytes, shape: tuple[int, int], pairs: tuple[tuple[int, int], ...],
+            size: int, sign: float) -> list[tuple[int, scipy.sparse.csc_matrix]]:
+    """:meth:`Cyclic.blocks` of one layout (the bases are shared: do not modify them)."""
+    layout = np.frombuffer(index, dtype=np.int64).reshape(shape)
+    return Cyclic(layout, pairs, size, sign)._blocks_uncached()
 
 
 def cyclic_layout(dof_names: tuple[str, ...] | list[str]) -> tuple[Cyclic | None, str]:

@@ -251,7 +251,7 @@ def eigen(lin: LinearSystem, n_want: int, eigen_method: str = "exact") -> EigenS
         raise ValueError(f"eigen_method must be 'exact' or 'log', got {eigen_method!r}")
     blocks = _blocks(lin)
     if blocks is not None:
-        return _block_eigen(blocks, n_want)
+        return _block_eigen(blocks, n_want, lin.speed_hz)
     state = lin.state_matrix()
     conservative = None
     if 2 * lin.n_dof <= DENSE_LIMIT:
@@ -300,13 +300,24 @@ def _upper(lam: np.ndarray, vec: np.ndarray | None, complex_block: bool
     return out, np.hstack([vec, vec[:, real].conj()])
 
 
-def _block_eigen(blocks: list, n_want: int) -> EigenSolution:
+#: Frame speeds tried, as fractions of the rotor speed, where a block's K is
+#: indefinite (see :func:`rotorsim.common.eigsolve.gyroscopic`): rotor4-soft's
+#: K = 1 block is definite between 0.1 and 1.1 Omega at 2 Hz, 0.6 and 0.75
+#: at 4 Hz; nearest 0.65 first, both senses.
+_SHIFT_FRACTIONS = tuple(sorted((s * f for f in np.arange(0.05, 1.51, 0.05) for s in (1, -1)),
+                                key=lambda x: (abs(abs(x) - 0.65), -x)))
+
+
+def _block_eigen(blocks: list, n_want: int, speed_hz: float = 0.0) -> EigenSolution:
     """Lowest modes of each nodal diameter's system, in the full DOFs, merged."""
+    omega = 2.0 * math.pi * speed_hz
+    shifts = tuple(omega * f for f in _SHIFT_FRACTIONS) if omega else ()
     lams, vecs, notes, used = [], [], [_cyclic_note(blocks)], []
     below = float("inf")
     for b in blocks:
         m = b.basis.shape[1]
-        cons = gyroscopic(b.mass, b.state, m, n_want) if 2 * m <= DENSE_LIMIT else None
+        cons = gyroscopic(b.mass, b.state, m, n_want, shifts=shifts) \
+            if 2 * m <= DENSE_LIMIT else None
         sol = lowest_modes(b.state, m, n_want, conservative=cons)
         lam, vec = _upper(sol.eigenvalues, np.asarray(b.basis @ sol.vectors), b.complex)
         lams.append(lam)

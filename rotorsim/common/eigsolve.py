@@ -227,8 +227,8 @@ def rightmost(matrix: np.ndarray, n_dof: int, count: int = 1, *, vectors: bool =
 _SYM_TOL_C, _SYM_TOL_K = 1e-7, 2e-5
 
 
-def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int
-               ) -> EigenSolution | None:
+def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int,
+               shifts: tuple[float, ...] = ()) -> EigenSolution | None:
     """Eigen-solution of M q'' + G q' + K q = 0 with G skew and K positive definite.
 
     Such a system is neutrally stable; with x = (q', q) it reads
@@ -237,7 +237,7 @@ def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int
     Hermitian pencil (i A, B): a Hermitian solver for the lowest ``n_want``
     only, about twice as fast as the general one (and its growth rates are 0,
     not noise). Returns None for any other system (damped, circulatory,
-    indefinite K: gyroscopically stabilised or unstable), which then takes
+    indefinite K unless a shift below makes it definite), which then takes
     the general path.
 
     A complex system (one nodal diameter of a cyclic rotor: M and K
@@ -245,6 +245,15 @@ def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int
     negative and n positive omega (K definite keeps every one off 0), and
     the ``n_want`` + 10 nearest 0 on each side are returned, the negative
     ones as lambda = i omega with Im < 0.
+
+    ``shifts`` [rad/s] (complex systems only): where K is indefinite (a
+    soft hub above its frequency, in the rotating frame), each sigma is
+    tried in turn until K_s = K + i sigma G - sigma^2 M is positive
+    definite. Then q = exp(i sigma t) p turns the system into
+    M p'' + (G + 2 i sigma M) p' + K_s p = 0, conservative gyroscopic with
+    K_s definite: it is neutrally stable, and its eigenvalues are the
+    system's less i sigma. (No such sigma exists while the system is
+    unstable.)
     """
     stiff = -mass @ state[n:, :n]
     damp = -mass @ state[n:, n:]
@@ -254,12 +263,23 @@ def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int
     if np.linalg.norm(stiff - stiff.conj().T) > _SYM_TOL_K * np.linalg.norm(stiff):
         return None
     k_sym = 0.5 * (stiff + stiff.conj().T)
+    m_sym = 0.5 * (mass + mass.conj().T)
+    g = 0.5 * (damp - damp.conj().T)
+    sigma, notes = 0.0, ()
     try:
-        l_k = np.linalg.cholesky(k_sym)
-        l_m = np.linalg.cholesky(0.5 * (mass + mass.conj().T))
+        l_m = np.linalg.cholesky(m_sym)
     except np.linalg.LinAlgError:
         return None
-    g = 0.5 * (damp - damp.conj().T)
+    try:
+        l_k = np.linalg.cholesky(k_sym)
+    except np.linalg.LinAlgError:
+        found = _definite_shift(k_sym, g, m_sym, shifts) if np.iscomplexobj(k_sym) else None
+        if found is None:
+            return None
+        sigma, l_k = found
+        g = g + 2j * sigma * m_sym
+        notes = (f"K indefinite; K + i s G - s^2 M positive definite at s = {sigma:.6g} "
+                 "rad/s: neutrally stable, solved in the frame turning at s",)
     # The standard form of the pencil with B = L L^H, L = diag(Lm, Lk):
     # L^-1 (i A) L^-H = i [[Lm^-1 G Lm^-H, F], [-F^H, 0]], F = Lm^-1 Lk, found
     # by triangular solves only; a third faster than the generalised solver
@@ -269,16 +289,41 @@ def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int
     f_t = solve(l_m, l_k, lower=True)
     std = np.block([[g_t, f_t], [-f_t.conj().T, np.zeros((n, n))]])
     k = min(n_want + 10, n)
-    lo = n - k if np.iscomplexobj(std) else n
+    if sigma:
+        # omega = 0 sits at omega' = -sigma: the window of k on each side of
+        # it, by index from all eigenvalues (a values-only pass).
+        with one_blas_thread():
+            every = scipy.linalg.eigvalsh(1j * std, driver="evr", check_finite=False)
+        mid = int(np.searchsorted(every, -sigma))
+        lo, hi = max(0, mid - k), min(2 * n, mid + k) - 1
+    else:
+        lo = n - k if np.iscomplexobj(std) else n
+        hi = n + k - 1
     with one_blas_thread():
-        omega, vec = scipy.linalg.eigh(1j * std, subset_by_index=[lo, n + k - 1],
+        omega, vec = scipy.linalg.eigh(1j * std, subset_by_index=[lo, hi],
                                        driver="evr", check_finite=False)
+    omega = omega + sigma
     # Back to the pencil's vectors x = L^-H y; their position part is Lk^-H y2.
     vec = solve(l_k.conj().T, vec[n:], lower=False)
     # Only the k nearest 0 (on each side) of the whole spectrum: complete
     # inside the nearest one left out.
-    bound = float(omega[-1]) if lo == n else float(min(-omega[0], omega[-1]))
-    if k >= n:
+    below = float("inf") if lo == 0 else float(-omega[0])
+    above = float("inf") if hi == 2 * n - 1 else float(omega[-1])
+    if not sigma and lo == n:
+        below = above
+    bound = min(below, above)
+    if k >= n and not sigma:
         bound = float("inf")
-    return EigenSolution(1j * omega, vec, "hermitian", bound)
+    return EigenSolution(1j * omega, vec, "hermitian", bound, notes)
 
+
+def _definite_shift(stiff: np.ndarray, gyro: np.ndarray, mass: np.ndarray,
+                    shifts: tuple[float, ...]) -> tuple[float, np.ndarray] | None:
+    """The first sigma of ``shifts`` with K + i sigma G - sigma^2 M definite, and its factor."""
+    for sigma in shifts:
+        shifted = stiff + 1j * sigma * gyro - sigma * sigma * mass
+        try:
+            return float(sigma), np.linalg.cholesky(0.5 * (shifted + shifted.conj().T))
+        except np.linalg.LinAlgError:
+            continue
+    return None
