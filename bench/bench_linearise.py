@@ -110,21 +110,28 @@ def main() -> None:
     print("target: total <= 50 ms per speed for 32 bodies; lin/evals ~2 means centred "
           "differences (4 nv + 1 evaluations) at the cost of plain model evaluations")
     print()
-    # The ratio from one interleaved loop: blade, rotor, rotor without the
-    # symmetry, in turn, so that the shared cores' drifting load hits all.
+    # The ratio from one interleaved loop, blade and rotor in turn, so that
+    # the shared cores' drifting load hits both; then the rotor without the
+    # symmetry against the blade, likewise.
     models = [build_model(princeton_blade(n_bodies=32)), build_model(princeton_rotor())]
-    t_blade, t_rotor, t_full = [], [], []
+    t_blade, t_rotor, t_blade2, t_full = [], [], [], []
     with threadpoolctl.threadpool_limits(args.threads):
         for _ in range(max(3, 3 * args.repeat)):
             t_blade.append(_median(lambda: _per_speed(models[0]), 1)[0])
             t_rotor.append(_median(lambda: _per_speed(models[1]), 1)[0])
+        for _ in range(max(3, args.repeat)):
+            t_blade2.append(_median(lambda: _per_speed(models[0]), 1)[0])
             t_full.append(_median(lambda: _per_speed(models[1], cyclic=False), 1)[0])
-    blade, rotor, full = (statistics.median(t) for t in (t_blade, t_rotor, t_full))
-    print(f"per speed, defaults (median of {len(t_blade)} interleaved runs)")
+    blade, rotor = statistics.median(t_blade), statistics.median(t_rotor)
+    full = statistics.median(t_full)
+    full_ratio = full / statistics.median(t_blade2)
+    pairs = sorted(r / b for r, b in zip(t_rotor, t_blade, strict=True))
+    print(f"per speed, defaults (median of {len(t_blade)} interleaved runs; rotor/blade of "
+          f"the pairs: {pairs[0]:.2f} ... {pairs[-1]:.2f})")
     print(f"{'':<34} {'ms':>8} {'/ 32-body blade':>16}")
     print(f"{'32-body blade':<34} {1e3 * blade:>8.1f} {1.0:>16.2f}")
     print(f"{'4 x 32 rotor, cyclic (default)':<34} {1e3 * rotor:>8.1f} {rotor / blade:>16.2f}")
-    print(f"{'4 x 32 rotor, cyclic=False':<34} {1e3 * full:>8.1f} {full / blade:>16.2f}")
+    print(f"{'4 x 32 rotor, cyclic=False':<34} {1e3 * full:>8.1f} {full_ratio:>16.2f}")
     print("target: the rotor <= 4x the blade")
 
 

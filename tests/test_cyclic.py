@@ -61,14 +61,16 @@ def test_reconstructed_jacobians_match_full_linearisation(soft8):
     assert full.cyclic is None and cyc.cyclic is not None and cyc.cyclic_note == ""
     assert cyc.differenced.startswith("blade 0 on its one-blade companion")
     assert _rel(cyc.accel_q, full.accel_q) < JAC_RTOL
+    assert _rel(cyc.accel_v, full.accel_v) < JAC_RTOL
     assert _rel(cyc.stiffness, full.stiffness) < JAC_RTOL
-    # The velocity side against exact centred velocity differences on the
-    # full model: MuJoCo's qDeriv of the whole 4-blade model is off by up to
-    # 3e-8 of its largest entry (3e-5 in da/dv's tip rows, unlike blade 0's
-    # on the small companion), measured against these differences.
+    assert _rel(cyc.damping, full.damping) < JAC_RTOL
+    # And the velocity side against a second method, exact centred velocity
+    # differences on the full model (measured 5e-14 on C, 2e-12 on da/dv,
+    # for both paths).
     damping, accel_v = _velocity_reference(soft8, equilibrium(soft8, 5.0))
     assert _rel(cyc.damping, damping) < JAC_RTOL
     assert _rel(cyc.accel_v, accel_v) < JAC_RTOL
+    assert _rel(full.accel_v, accel_v) < JAC_RTOL
 
 
 def test_companion_checked_against_full_model(soft8, monkeypatch):

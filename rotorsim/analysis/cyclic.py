@@ -435,8 +435,27 @@ class Block:
 
 def _project(basis: scipy.sparse.csc_matrix, matrix: np.ndarray) -> np.ndarray:
     """B^H X B for a sparse basis B (n x m) and a dense X (n x n)."""
-    left = np.asarray(basis.conj().T @ matrix)
-    return np.asarray((basis.T @ left.T).T)
+    if np.iscomplexobj(matrix) or not np.iscomplexobj(basis.data):
+        left = np.asarray(basis.conj().T @ matrix)
+        return np.asarray((basis.T @ left.T).T)
+    # A complex basis on a real X: B = R + i I gives B^H X B = R'XR + I'XI
+    # + i (R'XI - I'XR) in real products, without X's complex copy (4 MB
+    # on the 4 x 32 rotor, which cost more than the products).
+    re, im = _parts(basis)
+    xr, xi = np.asarray(re.T @ matrix), np.asarray(im.T @ matrix)
+    def right(left: np.ndarray, b: scipy.sparse.csc_matrix) -> np.ndarray:
+        return np.asarray((b.T @ left.T).T)
+    return (right(xr, re) + right(xi, im)) + 1j * (right(xr, im) - right(xi, re))
+
+
+def _parts(basis: scipy.sparse.csc_matrix) -> tuple[scipy.sparse.csc_matrix,
+                                                     scipy.sparse.csc_matrix]:
+    """Real and imaginary parts of a complex sparse basis, as real sparse matrices."""
+    re, im = basis.copy(), basis.copy()
+    re.data, im.data = basis.data.real.copy(), basis.data.imag.copy()
+    re.eliminate_zeros()
+    im.eliminate_zeros()
+    return re, im
 
 
 def split_blocks(cyc: Cyclic, mass: np.ndarray, accel_q: np.ndarray, accel_v: np.ndarray,

@@ -109,6 +109,17 @@ def _local(name: str) -> str:
 def blade_dof_index(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[str]]:
     """Blade count, index array (n_blades, n_blade_dofs) into the DOFs, and DOF kinds.
 
+    See :func:`_blade_dof_index` (once per name tuple; the index array is
+    read-only).
+    """
+    n, index, kinds = _blade_dof_index(tuple(dof_names))
+    return n, index, list(kinds)
+
+
+@functools.lru_cache(maxsize=32)
+def _blade_dof_index(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, tuple[str, ...]]:
+    """Blade count, index array (n_blades, n_blade_dofs) into the DOFs, and DOF kinds.
+
     The index array maps blade k's j-th DOF to its column (hinges first,
     then by segment and kind).
 
@@ -120,7 +131,7 @@ def blade_dof_index(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[s
     """
     cols = blade_columns(dof_names)
     if not cols:
-        return 0, np.zeros((0, 0), dtype=int), []
+        return 0, np.zeros((0, 0), dtype=int), ()
     rows = list(cols.values())
     first = [_local(dof_names[c]) for c in rows[0]]
     for b, r in cols.items():
@@ -128,7 +139,8 @@ def blade_dof_index(dof_names: tuple[str, ...]) -> tuple[int, np.ndarray, list[s
             raise ValueError(f"blade {b} has other joints than blade {next(iter(cols))}: "
                              "the blades have no common DOF layout")
     index = np.array(rows, dtype=int)
-    kinds = [parse_dof(dof_names[c]).kind for c in rows[0]]
+    index.setflags(write=False)
+    kinds = tuple(parse_dof(dof_names[c]).kind for c in rows[0])
     return len(rows), index, kinds
 
 
@@ -359,6 +371,14 @@ def rightmost_eigenvalues(lin: LinearSystem, count: int = 1) -> np.ndarray:
     return lam[order][:count]
 
 
+@functools.lru_cache(maxsize=32)
+def _kinds(dof_names: tuple[str, ...]) -> np.ndarray:
+    """Each DOF's kind ("hub" for the hub's), read-only, once per name tuple."""
+    out = np.array(["hub" if n.startswith("hub/") else parse_dof(n).kind for n in dof_names])
+    out.setflags(write=False)
+    return out
+
+
 def _quadratic(vec: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     """Re(v^H X v) of each row v of ``vec`` (a matrix product, not a 3-operand einsum)."""
     if np.iscomplexobj(matrix) or not np.iscomplexobj(vec):
@@ -409,7 +429,7 @@ def label_eigenpairs(lin: LinearSystem, lam: np.ndarray, vec: np.ndarray, *,
     index = blade_dof_index(lin.dof_names)[1] if symmetric else None
     if index is not None:
         vec = symmetry_adapt(lam, vec, index, k)
-    kinds = np.array(["hub" if n.startswith("hub/") else parse_dof(n).kind for n in lin.dof_names])
+    kinds = _kinds(lin.dof_names)
     energy = np.abs(vec) ** 2 * k
     kinetic = np.abs(vec) ** 2 * np.abs(np.diag(lin.mass))
     # A rigid-body mode (a free hub at n = 0) strains no spring: its shares
@@ -502,7 +522,10 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact", *,
     if n_blades < 2:
         reason = ""
     elif identical_blades is None:
-        reason = blade_differences(lin)
+        # Solved per nodal diameter: the matrices commute with the blade-to-
+        # blade turn to 1e-6, a closer check than the diagonals compared there.
+        per_k = bool(sol.notes) and sol.notes[0].startswith("cyclic symmetry")
+        reason = "" if per_k else blade_differences(lin)
     else:
         reason = "" if identical_blades else "the caller says so"
     if reason:
