@@ -2,7 +2,7 @@
 
 Usage::
 
-    python bench/bench_sim.py                 # full model 0.05 s, demo model 10 s
+    python bench/bench_sim.py                 # full model 0.05 s, demo model 30 s
     python bench/bench_sim.py --full-span 0.02 --demo-span 5
 
 Rows: rotor4-soft with 32 bodies and all DOFs (RK4 and semi-implicit Euler

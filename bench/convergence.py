@@ -6,7 +6,7 @@ against a converged continuum value (rotorsim's FE with the exact axial-force
 rule on 64/128/256 elements, Richardson-extrapolated), and the ratio of
 successive errors (4 = second-order convergence).
 
-    python bench/convergence.py [--max-bodies 128] [--markdown]
+    python bench/convergence.py [--max-bodies 128]
 """
 
 from __future__ import annotations
