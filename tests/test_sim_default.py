@@ -171,3 +171,17 @@ def test_cli_model_flag_and_explicit_bodies_override(tmp_path, monkeypatch, caps
     assert summary["discretisation"]["n_bodies"] == 32
     assert summary["linear_growth_status"] == "skipped"
     assert read_log(out).run["sim_model"] == "full"
+
+
+def test_relative_growth_is_none_against_a_neutral_linear_rate():
+    """Regression: a bounded run at 4 Hz (linear 6e-11 1/s, fitted -6e-4 1/s) reported
+    growth_rate_relative_to_linear = -9.6e6; against a rate inside the neutral modes'
+    noise there is no ratio to give."""
+    from rotorsim.sim.replay import relative_to_linear
+
+    neutral = LinearGrowth("ok", 6.05e-11, 3.0, "rotating", 4.0, "rightmost eigenvalue")
+    assert relative_to_linear(-5.8e-4, neutral) is None
+    growing = LinearGrowth("ok", 2.0276, 3.0, "rotating", 5.0, "rightmost eigenvalue")
+    assert relative_to_linear(2.021, growing) == pytest.approx(2.021 / 2.0276 - 1.0,
+                                                               rel=1e-12, abs=0.0)
+    assert relative_to_linear(float("nan"), growing) is None

@@ -39,6 +39,23 @@ DEFAULT_BIN_S = 0.5
 MIN_BINS = 6
 
 
+
+def relative_to_linear(rate: float, linear: LinearGrowth) -> float | None:
+    """Fitted / linear growth rate - 1, or None where it means nothing.
+
+    None without either number, and where the linear rate is within the
+    neutral modes' finite-difference noise (|rate| <= ``NOISE_GROWTH``,
+    1e-6 1/s): a neutrally stable model's 6e-11 1/s made a bounded run's
+    fitted -6e-4 1/s read as -9.6e6.
+    """
+    from rotorsim.common.eigsolve import NOISE_GROWTH
+
+    if not (linear.ok and linear.rate_per_s is not None and math.isfinite(rate)):
+        return None
+    if abs(linear.rate_per_s) <= NOISE_GROWTH:
+        return None
+    return rate / linear.rate_per_s - 1.0
+
 @dataclass(frozen=True, eq=False)
 class GrowthFit:
     """An exponential envelope A(t) = exp(log_amplitude + rate (t - t0)) fitted to peaks.
@@ -274,13 +291,14 @@ class ReplayResult(TrajectoryViews):
         The linear growth rate of the simulated model (:attr:`linear`) is in
         the ``linear_*`` fields (None without a number, the status and note
         say why), ``growth_rate_relative_to_linear`` is fitted / linear - 1
-        (None unless both exist), and ``sim_model`` / ``discretisation`` say
+        (None unless both exist and the linear rate is above the neutral
+        modes' noise, see :func:`relative_to_linear`), and ``sim_model`` /
+        ``discretisation`` say
         which model was simulated.
         """
         rate = self.growth_rate_per_s
+        rel = relative_to_linear(rate, self.linear)
         lin = self.linear
-        rel = (rate / lin.rate_per_s - 1.0 if lin.ok and lin.rate_per_s and math.isfinite(rate)
-               else None)
         return {
             "growth_rate_per_s": rate if math.isfinite(rate) else None,
             "fit_reason": self.fit.note or None,
