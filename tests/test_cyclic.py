@@ -276,3 +276,34 @@ def test_unstable_k1_block_keeps_the_dense_solver(soft8):
     assert not any("indefinite" in n for n in m.solver_notes)
     assert "K=1: dense" in m.solver_notes[0]
     assert np.max(m.growth_rates_per_s) > 0.5
+
+
+def test_blocks_asked_for_their_share_and_again_until_complete(soft8, monkeypatch):
+    """Each nodal diameter is asked for ceil(n / N) modes; a union short of n modes
+    inside its complete bound asks every block again for twice as many."""
+    modal = importlib.import_module("rotorsim.analysis.modal")
+    from rotorsim.common.eigsolve import EigenSolution
+
+    real_gyro = modal.gyroscopic
+    asked = []
+
+    def stingy(mass, state, n, n_want, shifts=()):
+        """The real solver without its margin: the n_want lowest |omega|, bound just past them."""
+        asked.append(n_want)
+        sol = real_gyro(mass, state, n, n_want, shifts=shifts)
+        if sol is None:
+            return None
+        order = np.argsort(np.abs(sol.eigenvalues))
+        keep, rest = order[:n_want], order[n_want:]
+        bound = float(np.abs(sol.eigenvalues[rest]).min()) * (1 - 1e-12) if rest.size else \
+            sol.complete_below
+        return EigenSolution(sol.eigenvalues[keep], sol.vectors[:, keep], sol.solver,
+                             min(bound, sol.complete_below), sol.notes)
+
+    full, cyc = _pair(soft8, 3.0)
+    monkeypatch.setattr(modal, "gyroscopic", stingy)
+    got = modes(cyc, 24)
+    assert asked[0] == 6 and max(asked) > 6  # 24 / 4 first, then more
+    monkeypatch.undo()
+    np.testing.assert_allclose(got.frequencies_hz, modes(full, 24).frequencies_hz,
+                               rtol=FREQ_RTOL, atol=0.0)

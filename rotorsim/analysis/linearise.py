@@ -163,6 +163,12 @@ def _dof_names(model: mujoco.MjModel, keep: np.ndarray) -> tuple[str, ...]:
     return tuple(joints[j] for j in model.dof_jntid[keep])
 
 
+#: What ``LinearSystem.differenced`` says for each ``analytic_vel`` path.
+_ALL_ON_FULL = "every DOF differenced on the full model"
+_DIRECT_ON_FULL = "blade 0, hub and support differenced on the full model"
+_ON_COMPANION = "blade 0 on its one-blade companion, hub and support on the full model"
+
+
 def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
                   keep: np.ndarray, eps: float, centered: bool, cyclic: bool | None
                   ) -> dict[str, Any]:
@@ -202,7 +208,7 @@ def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
         return out
 
     cyc, note = (None, "not asked for") if cyclic is False else _symmetry(model)
-    how = "every DOF differenced on the full model"
+    how = _ALL_ON_FULL
     dfdv = None
     if cyc is None:
         dgdq = rows_of(keep)
@@ -253,51 +259,37 @@ def _cyclic_columns(model: mujoco.MjModel, data: mujoco.MjData, state: SimpleNam
     comp = companion(model, cyc.n_blades)
     if comp is None:
         dgdq, cyc, note = _cyclic_rows(cyc, keep, rows_of)
-        return dgdq, None, cyc, note, "blade 0, hub and support differenced on the full model"
-    blade0 = set(int(i) for i in cyc.index[0])
+        return dgdq, None, cyc, note, _DIRECT_ON_FULL
     omega = eq.omega
-    cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
-
-    def split(dofs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        mine = np.array([j in blade0 for j in dofs], dtype=bool)
-        return mine, dofs[mine]
-
-    def direct_q(dofs: np.ndarray) -> np.ndarray:
-        mine, on_blade = split(dofs)
-        out = np.zeros((dofs.size, model.nv))
-        out_q, out_v = blade0_columns(comp, model, data, state, on_blade, eps, centered)
-        cache[0] = (on_blade, out_v)
-        out[mine] = out_q
-        out[~mine] = rows_of(dofs[~mine])
-        return out
+    on_blade0 = np.isin(keep, cyc.index[0])
+    comp_q, comp_v = blade0_columns(comp, model, data, state, keep[on_blade0], eps, centered)
+    comp_row = {int(j): r for r, j in enumerate(keep[on_blade0])}
 
     def rows_of_v(dofs: np.ndarray) -> np.ndarray:
         return full_velocity_rows(model, data, state, dofs, omega)
 
-    def direct_v(dofs: np.ndarray) -> np.ndarray:
-        mine, on_blade = split(dofs)
-        out = np.zeros((dofs.size, model.nv))
-        done, out_v = cache[0]
-        if not np.array_equal(done, on_blade):
-            raise AssertionError("companion rows asked for other DOFs than differenced")
-        out[mine] = out_v
-        out[~mine] = rows_of_v(dofs[~mine])
-        return out
+    def direct(from_companion: np.ndarray, on_full: Any) -> Any:
+        """Rows of ``dofs``: blade 0's from the companion, the others ``on_full``."""
+        def rows(dofs: np.ndarray) -> np.ndarray:
+            mine = np.isin(dofs, cyc.index[0])
+            out = np.zeros((dofs.size, model.nv))
+            out[mine] = from_companion[[comp_row[int(j)] for j in dofs[mine]]]
+            out[~mine] = on_full(dofs[~mine])
+            return out
+        return rows
 
-    dgdq, sym, note = _cyclic_rows(cyc, keep, rows_of, direct=direct_q)
+    dgdq, sym, note = _cyclic_rows(cyc, keep, rows_of, direct=direct(comp_q, rows_of))
     if sym is None:
-        return dgdq, None, None, note, "every DOF differenced on the full model"
+        return dgdq, None, None, note, _ALL_ON_FULL
     k_diag = np.zeros(cyc.size)
-    row_of = np.full(cyc.size, -1, dtype=int)
-    row_of[keep] = np.arange(keep.size)
-    k_diag[keep] = np.abs(dgdq[row_of[keep], keep])
+    k_diag[keep] = np.abs(dgdq[np.arange(keep.size), keep])
     scale = critical_scale(k_diag, np.diag(mass), omega)
-    dfdv, sym_v, note_v = _cyclic_rows(sym, keep, rows_of_v, direct=direct_v, scale=scale)
+    dfdv, sym_v, note_v = _cyclic_rows(sym, keep, rows_of_v, direct=direct(comp_v, rows_of_v),
+                                       scale=scale)
     if sym_v is None:
         # The velocity terms break the symmetry: qDeriv of the full model.
-        return dgdq, None, None, note_v, "every DOF differenced on the full model"
-    return dgdq, dfdv, sym, "", ("blade 0 on its one-blade companion, hub and support on "
-                                 "the full model")
+        return dgdq, None, None, note_v, _ALL_ON_FULL
+    return dgdq, dfdv, sym, "", _ON_COMPANION
 
 
 #: Largest difference between an entry dG_i/dq_j of a finite-differenced

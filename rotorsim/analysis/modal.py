@@ -286,9 +286,13 @@ def _blocks(lin: LinearSystem) -> list | None:
     return blocks
 
 
+#: How a solution per nodal diameter announces itself in its first note.
+_PER_K = "cyclic symmetry: solved per nodal diameter"
+
+
 def _cyclic_note(blocks: list) -> str:
     sizes = ", ".join(f"K={b.k}: {b.basis.shape[1]}" for b in blocks)
-    return f"cyclic symmetry: solved per nodal diameter (DOFs {sizes})"
+    return f"{_PER_K} (DOFs {sizes})"
 
 
 def _upper(lam: np.ndarray, vec: np.ndarray | None, complex_block: bool
@@ -321,9 +325,31 @@ _SHIFT_FRACTIONS = tuple(sorted((s * f for f in np.arange(0.05, 1.51, 0.05) for 
 
 
 def _block_eigen(blocks: list, n_want: int, speed_hz: float = 0.0) -> EigenSolution:
-    """Lowest modes of each nodal diameter's system, in the full DOFs, merged."""
+    """Lowest modes of each nodal diameter's system, in the full DOFs, merged.
+
+    The N nodal diameters share the ``n_want`` lowest modes (N identical
+    blades: each blade mode once per K), so each block is asked for its
+    share, ceil(n_want / N); the union must then hold ``n_want``
+    oscillatory modes inside the bound where it is complete, else every
+    block is asked again for twice as many (a soft hub's modes, or
+    clustered blade modes, can fall in one K).
+    """
     omega = 2.0 * math.pi * speed_hz
     shifts = tuple(omega * f for f in _SHIFT_FRACTIONS) if omega else ()
+    n_diameters = sum(2 if b.complex else 1 for b in blocks)
+    largest = max(b.basis.shape[1] for b in blocks)
+    ask = -(-n_want // max(n_diameters, 1))
+    while True:
+        sol = _solve_blocks(blocks, ask, shifts)
+        lam = sol.eigenvalues
+        inside = is_oscillatory(lam) & (np.abs(lam) <= sol.complete_below)
+        if int(inside.sum()) >= n_want or ask >= n_want or ask >= largest:
+            return sol
+        ask = min(2 * ask, n_want)
+
+
+def _solve_blocks(blocks: list, n_want: int, shifts: tuple[float, ...]) -> EigenSolution:
+    """The ``n_want`` lowest modes of each block (as :func:`lowest_modes`), merged."""
     lams, vecs, notes, used = [], [], [_cyclic_note(blocks)], []
     below = float("inf")
     for b in blocks:
@@ -524,7 +550,7 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact", *,
     elif identical_blades is None:
         # Solved per nodal diameter: the matrices commute with the blade-to-
         # blade turn to 1e-6, a closer check than the diagonals compared there.
-        per_k = bool(sol.notes) and sol.notes[0].startswith("cyclic symmetry")
+        per_k = bool(sol.notes) and sol.notes[0].startswith(_PER_K)
         reason = "" if per_k else blade_differences(lin)
     else:
         reason = "" if identical_blades else "the caller says so"

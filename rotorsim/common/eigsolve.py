@@ -311,10 +311,7 @@ def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int,
     above = float("inf") if hi == 2 * n - 1 else float(omega[-1])
     if not sigma and lo == n:
         below = above
-    bound = min(below, above)
-    if k >= n and not sigma:
-        bound = float("inf")
-    return EigenSolution(1j * omega, vec, "hermitian", bound, notes)
+    return EigenSolution(1j * omega, vec, "hermitian", min(below, above), notes)
 
 
 def _definite_shift(stiff: np.ndarray, gyro: np.ndarray, mass: np.ndarray,
