@@ -307,3 +307,17 @@ def test_blocks_asked_for_their_share_and_again_until_complete(soft8, monkeypatc
     monkeypatch.undo()
     np.testing.assert_allclose(got.frequencies_hz, modes(full, 24).frequencies_hz,
                                rtol=FREQ_RTOL, atol=0.0)
+
+
+def test_circulant_projection_equals_the_full_projection(soft8):
+    """The per-K blocks of da/dq and da/dv from blade 0's columns only (their blade
+    columns are made by P) equal B^H X B over the whole matrix (second method)."""
+    cyclic_mod = importlib.import_module("rotorsim.analysis.cyclic")
+    lin = linearise(soft8, equilibrium(soft8, 4.0))
+    ranges = cyclic_mod._blade_ranges(lin.cyclic.index)
+    assert ranges is not None  # MuJoCo numbers each blade's DOFs in one run
+    for k, basis in lin.cyclic.blocks():
+        for x in (lin.accel_q, lin.accel_v):
+            full = cyclic_mod._project(basis, x)
+            fast = cyclic_mod._project_circulant(lin.cyclic, k, ranges, basis, x)
+            assert np.abs(fast - full).max() <= 1e-14 * np.abs(full).max()

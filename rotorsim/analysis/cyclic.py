@@ -486,9 +486,68 @@ def split_blocks(cyc: Cyclic, mass: np.ndarray, accel_q: np.ndarray, accel_v: np
         return None, (f"the linear system does not commute with the blade-to-blade rotation "
                       f"(relative {worst:.2g} > {COMMUTATOR_RTOL:g})")
     out = []
+    ranges = _blade_ranges(chosen.index) if blade_columns_symmetric else None
     for k, basis in chosen.blocks():
         m = basis.shape[1]
-        d_k, e_k = _project(basis, accel_q), _project(basis, accel_v)
+        if ranges is None:
+            d_k, e_k = _project(basis, accel_q), _project(basis, accel_v)
+        else:
+            d_k, e_k = (_project_circulant(chosen, k, ranges, basis, x)
+                        for x in (accel_q, accel_v))
         state = np.block([[np.zeros((m, m)), np.eye(m)], [d_k, e_k]])
         out.append(Block(k, basis, _project(basis, mass), state))
     return out, ""
+
+
+def _blade_ranges(index: np.ndarray) -> list[slice] | None:
+    """Each blade's DOFs as a slice where each is a contiguous increasing run (MuJoCo's
+    depth-first DOF order), else None."""
+    runs = []
+    for row in index:
+        if not row.size or not np.array_equal(row, np.arange(row[0], row[0] + row.size)):
+            return None
+        runs.append(slice(int(row[0]), int(row[0]) + row.size))
+    return runs
+
+
+def _project_circulant(cyc: Cyclic, k: int, ranges: list[slice],
+                       basis: scipy.sparse.csc_matrix, matrix: np.ndarray) -> np.ndarray:
+    """B^H X B of block K for an X whose blade columns were made from blade 0's by P.
+
+    Then X[blade a, blade b] = X[blade a - b, blade 0], and the blade part
+    of B^H X B, the double sum of conj(w_a) w_b X[a, b] over the waves
+    w_b = exp(i K b theta) / sqrt(N), is sum_d exp(-i K d theta) X[d, 0]:
+    it reads blade 0's columns only, not the whole matrix. The rest (the few
+    hub and support combinations E of the basis) is projected in full.
+    """
+    n_b, n_j = cyc.index.shape
+    m = basis.shape[1]
+    real = k == 0 or 2 * k == n_b
+    d = np.arange(n_b)
+    theta = 2.0 * math.pi / n_b
+    wave = (np.cos(k * d * theta) if real else np.exp(1j * k * d * theta)) / math.sqrt(n_b)
+    out = np.zeros((m, m), dtype=float if real else complex)
+    column0 = ranges[0]
+    for a in range(n_b):
+        phase = n_b * np.conj(wave[a]) * wave[0]  # exp(-i K a theta)
+        out[:n_j, :n_j] += (phase.real if real else phase) * matrix[ranges[a], column0]
+    if m > n_j:
+        # X E and E^H X from the few rows and columns of X that E touches.
+        extra = basis[:, n_j:].tocoo()
+        xe = np.zeros((matrix.shape[0], m - n_j), dtype=out.dtype)
+        ex = np.zeros((m - n_j, matrix.shape[1]), dtype=out.dtype)
+        for r, c, v in zip(extra.row, extra.col, extra.data, strict=True):
+            xe[:, c] += v * matrix[:, r]
+            ex[c, :] += np.conj(v) * matrix[r, :]
+        out[:n_j, n_j:] = sum(np.conj(wave[a]) * xe[ranges[a]] for a in range(n_b))
+        out[n_j:, :n_j] = sum(wave[b] * ex[:, ranges[b]] for b in range(n_b))
+        out[n_j:, n_j:] = _small(ex, extra, m - n_j)
+    return out
+
+
+def _small(ex: np.ndarray, extra: scipy.sparse.coo_matrix, size: int) -> np.ndarray:
+    """(E^H X) E for the few columns of E."""
+    out = np.zeros((ex.shape[0], size), dtype=ex.dtype)
+    for r, c, v in zip(extra.row, extra.col, extra.data, strict=True):
+        out[:, c] += v * ex[:, r]
+    return out

@@ -241,7 +241,7 @@ def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
             "accel_v": np.ascontiguousarray(sol_v.T[keep]),
             "stiffness": -np.ascontiguousarray(dgdq[:, keep].T),
             "damping": -np.ascontiguousarray(dfdv[:, keep].T),
-            "mass": full[keep][:, keep],
+            "mass": np.ascontiguousarray(full[keep][:, keep]),
             "cyclic": None if cyc is None else _restrict(cyc, keep),
             "cyclic_note": note, "differenced": how}
 
