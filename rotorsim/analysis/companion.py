@@ -175,29 +175,36 @@ def blade0_columns(comp: Companion, model: mujoco.MjModel, data: mujoco.MjData,
     if (local < 0).any():
         raise ValueError("blade0_columns: a DOF asked for is not in the companion")
     out_q, out_v = np.zeros((dofs.size, model.nv)), np.zeros((dofs.size, model.nv))
-    dq = np.zeros(sub.nv)
-    for row, j in enumerate(local):
-        dq[j] = eps
-        plus = residual_force(sub, sd, sub_state, dq, 1.0)
-        minus = residual_force(sub, sd, sub_state, dq, -1.0 if centered else 0.0)
-        out_q[row, comp.dof] = (plus - minus) / ((2.0 if centered else 1.0) * eps)
-        dq[j] = 0.0
+    out_q[:, comp.dof] = difference_rows(sub, sd, sub_state, local, eps, centered=centered)
     out_v[:, comp.dof] = deriv.T[local]
     return out_q, out_v
+
+
+def difference_rows(model: mujoco.MjModel, data: mujoco.MjData, state: SimpleNamespace,
+                    dofs: np.ndarray, step: float, *, centered: bool = True,
+                    velocity: bool = False) -> np.ndarray:
+    """dG/dx_j of each of ``dofs``, as rows (len(dofs) x nv), by finite differences.
+
+    x is the positions (``velocity`` False, :func:`residual_force`'s
+    mj_integratePos) or the velocities, stepped by ``step`` [m or rad, or
+    per s]; centred, or one-sided forward.
+    """
+    out = np.zeros((len(dofs), model.nv))
+    dx = np.zeros(model.nv)
+    for row, j in enumerate(dofs):
+        dx[j] = step
+        plus = residual_force(model, data, state, dx, 1.0, velocity=velocity)
+        minus = residual_force(model, data, state, dx, -1.0 if centered else 0.0,
+                               velocity=velocity)
+        out[row] = (plus - minus) / ((2.0 if centered else 1.0) * step)
+        dx[j] = 0.0
+    return out
 
 
 def full_velocity_rows(model: mujoco.MjModel, data: mujoco.MjData, state: SimpleNamespace,
                        dofs: np.ndarray, speed_rad_s: float) -> np.ndarray:
     """dG/dv_j [N s/m, N m s/rad] of the full model for ``dofs``, as rows (centred differences)."""
-    h = velocity_step(speed_rad_s)
-    out = np.zeros((dofs.size, model.nv))
-    dv = np.zeros(model.nv)
-    for row, j in enumerate(dofs):
-        dv[j] = h
-        plus = residual_force(model, data, state, dv, 1.0, velocity=True)
-        out[row] = (plus - residual_force(model, data, state, dv, -1.0, velocity=True)) / (2 * h)
-        dv[j] = 0.0
-    return out
+    return difference_rows(model, data, state, dofs, velocity_step(speed_rad_s), velocity=True)
 
 
 def critical_scale(stiffness_diag: np.ndarray, mass_diag: np.ndarray, speed_rad_s: float

@@ -40,8 +40,8 @@ from rotorsim.analysis.companion import (
     blade0_columns,
     companion,
     critical_scale,
+    difference_rows,
     full_velocity_rows,
-    residual_force,
     smooth_vel,
 )
 from rotorsim.analysis.cyclic import Cyclic, cyclic_layout, model_asymmetry, object_names
@@ -195,17 +195,7 @@ def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
     state = SimpleNamespace(qpos=eq.qpos, qvel=eq.qvel)
 
     def rows_of(dofs: np.ndarray) -> np.ndarray:
-        out = np.zeros((len(dofs), nv))
-        dq = np.zeros(nv)
-        for row, j in enumerate(dofs):
-            dq[j] = eps
-            plus = residual_force(model, data, state, dq, 1.0)
-            if centered:
-                out[row] = (plus - residual_force(model, data, state, dq, -1.0)) / (2.0 * eps)
-            else:
-                out[row] = (plus - residual_force(model, data, state, dq, 0.0)) / eps
-            dq[j] = 0.0
-        return out
+        return difference_rows(model, data, state, dofs, eps, centered=centered)
 
     cyc, note = (None, "not asked for") if cyclic is False else _symmetry(model)
     how = _ALL_ON_FULL
