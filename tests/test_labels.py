@@ -11,7 +11,7 @@ import pytest
 from rotorsim import load_case
 from rotorsim.analysis.fan import fan
 from rotorsim.analysis.track import Branch, branch_names, track
-from rotorsim.common.labels import ModeLabel, label_modes
+from rotorsim.common.labels import ModeLabel, label_modes, symmetry_adapt
 from rotorsim.common.modes import Modes
 
 N_BLADES = 4
@@ -65,6 +65,21 @@ def test_label_modes_no_whirl_at_rest():
                          speed_hz=0.0)
     assert [lab.whirl for lab in labels] == [None, None]
     assert [(lab.nodal_diameter, lab.order) for lab in labels] == [(1, 1), (1, 1)]
+
+
+@pytest.mark.parametrize("order", [(1, 2, -1), (2, -1, 1), (-1, 1, 2)])
+def test_symmetry_adapt_keeps_each_eigenvalue_with_its_shape(order):
+    # Regression: three pure modes (K1 progressive, K2, K1 regressive) within
+    # rtol of each other but not equal (rotor4-soft at 2.9 Hz has a lag K1 and a
+    # lag K2 mode 2.9e-7 Hz apart) came back ordered by the re-basing's own
+    # scores, so a K1 label landed on the K2 frequency.
+    shapes = np.array([_wave(k)[:, 0] for k in order])
+    lam = 2j * np.pi * (2.8326086 + np.array([0.0, 2.9e-7, 5.8e-7]))
+    out = symmetry_adapt(lam, shapes, np.arange(N_BLADES)[:, None], np.ones(N_BLADES))
+    # Each row still spans its own input (the re-basing may rescale it).
+    overlap = np.abs(np.einsum("md,md->m", shapes.conj(), out))
+    np.testing.assert_allclose(overlap, np.linalg.norm(shapes, axis=1)
+                               * np.linalg.norm(out, axis=1), rtol=1e-12, atol=0)
 
 
 # --- per branch --------------------------------------------------------------------------

@@ -10,7 +10,9 @@ from rotorsim.analysis.resonance import Resonance, find_resonances
 from rotorsim.analysis.sweep import (
     FailedSpeed,
     default_workers,
+    import_in_background,
     local_solver,
+    start_workers,
     sweep,
     worker_pool,
 )
@@ -86,6 +88,12 @@ def fan(
     # process they were a quarter of the fan's wall time on rotor4-soft).
     pool = worker_pool(n_workers)
     try:
+        # The tracker's assignment solver lives in scipy.optimize, whose import
+        # (0.7-1.2 s) would otherwise follow the sweep; imported while the
+        # workers compute instead, once they are forked (a thread alive at a
+        # fork could leave the child an import lock held for ever).
+        start_workers(pool)
+        import_in_background("scipy.optimize")
         results = sweep(xml, speeds_hz, n_modes=solved, progress=progress, pool=pool)
         return _track_fan(rotor.name, speeds_hz, results, n_modes, max_refine,
                           lambda s: sweep(xml, s, n_modes=solved, pool=pool, chunk=1),

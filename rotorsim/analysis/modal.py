@@ -324,6 +324,13 @@ _SHIFT_FRACTIONS = tuple(sorted((s * f for f in np.arange(0.05, 1.51, 0.05) for 
                                 key=lambda x: (abs(abs(x) - 0.65), -x)))
 
 
+#: Largest state of one nodal diameter solved densely when it is not
+#: conservative (an unstable or damped block): above it one shift-invert
+#: Krylov space is 5-8x faster (rotor4-soft's K = 1 block in its unstable
+#: band, 260 states: 30-50 ms against 230 ms).
+_BLOCK_DENSE_LIMIT = 200
+
+
 def _block_eigen(blocks: list, n_want: int, speed_hz: float = 0.0) -> EigenSolution:
     """Lowest modes of each nodal diameter's system, in the full DOFs, merged.
 
@@ -356,7 +363,8 @@ def _solve_blocks(blocks: list, n_want: int, shifts: tuple[float, ...]) -> Eigen
         m = b.basis.shape[1]
         cons = gyroscopic(b.mass, b.state, m, n_want, shifts=shifts) \
             if 2 * m <= DENSE_LIMIT else None
-        sol = lowest_modes(b.state, m, n_want, conservative=cons)
+        sol = lowest_modes(b.state, m, n_want, conservative=cons,
+                           dense_limit=_BLOCK_DENSE_LIMIT)
         lam, vec = _upper(sol.eigenvalues, np.asarray(b.basis @ sol.vectors), b.complex)
         lams.append(lam)
         vecs.append(vec)

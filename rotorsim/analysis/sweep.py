@@ -8,9 +8,11 @@ do not depend on the number of workers.
 
 from __future__ import annotations
 
+import importlib
 import multiprocessing as mp
 import os
 import sys
+import threading
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
@@ -152,6 +154,24 @@ def worker_pool(workers: int) -> ProcessPoolExecutor:
     """
     ctx = mp.get_context("fork") if sys.platform.startswith("linux") else mp.get_context()
     return ProcessPoolExecutor(max(1, workers), mp_context=ctx)
+
+
+def start_workers(pool: ProcessPoolExecutor) -> None:
+    """Start all of ``pool``'s processes now, not at its first task.
+
+    With the fork start method every worker is forked at the first
+    submission and none later, so after this call threads of the parent are
+    safe (no child inherits a lock one of them holds).
+    """
+    pool.submit(int).result()
+
+
+def import_in_background(name: str) -> threading.Thread:
+    """Import module ``name`` in a daemon thread (after :func:`start_workers`)."""
+    thread = threading.Thread(target=importlib.import_module, args=(name,), daemon=True,
+                              name=f"import {name}")
+    thread.start()
+    return thread
 
 
 def sweep(

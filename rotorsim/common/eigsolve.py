@@ -131,8 +131,67 @@ def _arnoldi(matrix: np.ndarray, n_dof: int, k: int, sigma: float) -> EigenSolut
     return EigenSolution(val, vec[:n_dof], "arnoldi", radius)
 
 
+#: Relative residual |A^-1 x - theta x| / |theta| below which a Ritz pair of
+#: :func:`_krylov` counts as converged (its eigenvalues then agree with the
+#: dense solver's to 1e-11 on rotor4-soft's unstable K = 1 block).
+_KRYLOV_TOL = 1e-12
+
+
+def _krylov(matrix: np.ndarray, n_dof: int, k: int, sigma: float, dim: int
+            ) -> EigenSolution | None:
+    """The converged eigenpairs nearest ``sigma`` from one shift-invert Krylov space.
+
+    Arnoldi without restarts (full re-orthogonalisation, a dense LU of
+    A - sigma I): for the state matrices of a few hundred that ARPACK takes
+    80-500 ms on, 30-50 ms. Ritz pairs are taken nearest ``sigma`` first
+    and up to the first one not converged; None unless ``k`` are.
+    """
+    size = matrix.shape[0]
+    dim = min(dim, size - 1)
+    dtype = np.result_type(matrix.dtype, np.complex128)
+    lapack = scipy.linalg.lapack
+    with one_blas_thread():
+        lu, piv, info = lapack.zgetrf(matrix.astype(dtype) - sigma * np.eye(size))
+        if info != 0:
+            return None
+        basis = np.zeros((size, dim + 1), dtype=dtype)
+        hess = np.zeros((dim + 1, dim), dtype=dtype)
+        # A fixed, generic start vector: reproducible, and with no symmetry
+        # that could hide a mode from the space.
+        start = np.random.default_rng(20261217).standard_normal(size) + 0j
+        basis[:, 0] = start / np.linalg.norm(start)
+        for j in range(dim):
+            w, info = lapack.zgetrs(lu, piv, basis[:, j])
+            done = basis[:, :j + 1]
+            h = done.conj().T @ w
+            w -= done @ h
+            again = done.conj().T @ w  # second pass: orthogonal to round-off
+            w -= done @ again
+            hess[:j + 1, j] = h + again
+            hess[j + 1, j] = norm = np.linalg.norm(w)
+            if not norm > 0:
+                return None
+            basis[:, j + 1] = w / norm
+        theta, y = scipy.linalg.eig(hess[:dim, :dim], check_finite=False)
+    if not np.all(np.isfinite(theta)) or np.any(theta == 0):
+        return None
+    residual = np.abs(hess[dim, dim - 1] * y[dim - 1]) / (np.abs(theta)
+                                                        * np.linalg.norm(y, axis=0))
+    order = np.argsort(-np.abs(theta), kind="stable")
+    converged = residual[order] <= _KRYLOV_TOL
+    count = len(order) if converged.all() else int(np.argmin(converged))
+    if count < k:
+        return None
+    keep = order[:count]
+    lam = sigma + 1.0 / theta[keep]
+    vec = basis[:n_dof, :dim] @ y[:, keep]
+    radius = float(np.max(np.abs(lam - sigma))) - abs(sigma)
+    return EigenSolution(lam, vec, "arnoldi", radius)
+
+
 def lowest_modes(matrix: np.ndarray, n_dof: int, n_want: int, *,
-                 conservative: EigenSolution | None = None) -> EigenSolution:
+                 conservative: EigenSolution | None = None,
+                 dense_limit: int = DENSE_LIMIT) -> EigenSolution:
     """Eigenpairs holding at least the ``n_want`` lowest oscillatory modes.
 
     Parameters
@@ -145,6 +204,10 @@ def lowest_modes(matrix: np.ndarray, n_dof: int, n_want: int, *,
         Oscillatory modes wanted (each conjugate pair counts once).
     conservative : EigenSolution, optional
         An answer already found by a structure-exploiting solver (used as is).
+    dense_limit : int
+        Largest state size solved densely; above it and up to
+        :data:`DENSE_LIMIT`, one shift-invert Krylov space (:func:`_krylov`),
+        retried larger, then the dense solver.
 
     Returns
     -------
@@ -156,12 +219,28 @@ def lowest_modes(matrix: np.ndarray, n_dof: int, n_want: int, *,
     if conservative is not None:
         return conservative
     size = matrix.shape[0]
-    if size <= DENSE_LIMIT or 2 * n_want + 10 >= size - 2:
+    k = 2 * n_want + 10
+    if size <= min(dense_limit, DENSE_LIMIT) or k >= size - 2:
         return _dense(matrix, n_dof)
+    notes: list[str] = []
+    if size <= DENSE_LIMIT:
+        dim = 2 * k + 10
+        while dim < size // 2:
+            sol = _krylov(matrix, n_dof, k, _SHIFTS[0], dim)
+            if sol is not None:
+                lam = sol.eigenvalues
+                inside = is_oscillatory(lam) & (np.abs(lam) <= sol.complete_below)
+                if int(inside.sum()) >= n_want:
+                    return sol
+            notes.append(f"krylov (dimension {dim}) did not converge {k} eigenvalues "
+                         f"with {n_want} oscillatory; retried larger")
+            dim *= 2
+        dense = _dense(matrix, n_dof)
+        notes.append("fell back to the dense solver")
+        return EigenSolution(dense.eigenvalues, dense.vectors, "dense", dense.complete_below,
+                             tuple(notes))
     import scipy.sparse.linalg  # for ARPACK's exceptions; see _arnoldi
 
-    notes: list[str] = []
-    k = 2 * n_want + 10
     for attempt, sigma in enumerate(_SHIFTS):
         if k >= size - 2:
             break
@@ -290,18 +369,17 @@ def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int,
     std = np.block([[g_t, f_t], [-f_t.conj().T, np.zeros((n, n))]])
     k = min(n_want + 10, n)
     if sigma:
-        # omega = 0 sits at omega' = -sigma: the window of k on each side of
-        # it, by index from all eigenvalues (a values-only pass).
-        with one_blas_thread():
-            every = scipy.linalg.eigvalsh(1j * std, driver="evr", check_finite=False)
-        mid = int(np.searchsorted(every, -sigma))
-        lo, hi = max(0, mid - k), min(2 * n, mid + k) - 1
+        omega, vec, lo, hi = _shifted_window(std, n, k, sigma)
     else:
         lo = n - k if np.iscomplexobj(std) else n
         hi = n + k - 1
-    with one_blas_thread():
-        omega, vec = scipy.linalg.eigh(1j * std, subset_by_index=[lo, hi],
-                                       driver="evr", check_finite=False)
+        real = None if np.iscomplexobj(std) else _real_skew_lowest(std, n, k)
+        if real is not None:
+            omega, vec = real
+        else:
+            with one_blas_thread():
+                omega, vec = scipy.linalg.eigh(1j * std, subset_by_index=[lo, hi],
+                                               driver="evr", check_finite=False)
     omega = omega + sigma
     # Back to the pencil's vectors x = L^-H y; their position part is Lk^-H y2.
     vec = solve(l_k.conj().T, vec[n:], lower=False)
@@ -314,13 +392,114 @@ def gyroscopic(mass: np.ndarray, state: np.ndarray, n: int, n_want: int,
     return EigenSolution(1j * omega, vec, "hermitian", min(below, above), notes)
 
 
+#: Spare eigenvalue pairs beyond those wanted in :func:`_real_skew_lowest`:
+#: the cut of the squared spectrum may split a near-degenerate pair of
+#: frequencies, which only spoils the Ritz values next to it.
+_SPARE_PAIRS = 2
+#: Largest residual |i S x - omega x| / omega accepted from the squared
+#: problem (measured 2e-12 ... 8e-12 on the 32-body blade and rotor4-soft's
+#: real blocks; the complex solver's 5e-13 ... 3e-12). Above it, the
+#: complex solver answers.
+_SQUARED_RESIDUAL = 1e-10
+
+
+def _real_skew_lowest(skew: np.ndarray, n: int, k: int
+                      ) -> tuple[np.ndarray, np.ndarray] | None:
+    """The ``k`` smallest positive eigenvalues of i S (S real skew, 2n x 2n), their vectors.
+
+    i S has the eigenvalues +-omega; S^T S = -S^2 is real symmetric with
+    each omega^2 twice. The eigenvectors of its smallest 2 (k + spare)
+    eigenvalues span an invariant subspace of S, on which the Rayleigh-Ritz
+    problem gives the pairs; a real symmetric solve of the same size costs
+    half the complex Hermitian one (13 vs 27 ms on the 32-body blade).
+    Squaring widens the spread of the spectrum, so each pair's residual is
+    checked: None where any exceeds :data:`_SQUARED_RESIDUAL`.
+    """
+    pairs = min(k + _SPARE_PAIRS, n)
+    with one_blas_thread():
+        _, basis = scipy.linalg.eigh(skew.T @ skew, subset_by_index=[0, 2 * pairs - 1],
+                                     driver="evr", check_finite=False)
+        small = basis.T @ skew @ basis
+        omega, vec = np.linalg.eigh(0.5j * (small - small.T))
+    # Ascending: -omega_pairs ... -omega_1, omega_1 ... omega_pairs.
+    omega, vec = omega[pairs:pairs + k], basis @ vec[:, pairs:pairs + k]
+    residual = np.linalg.norm(1j * (skew @ vec) - vec * omega, axis=0)
+    if not np.all(residual <= _SQUARED_RESIDUAL * omega):
+        return None
+    return omega, vec
+
+
+def _shifted_window(std: np.ndarray, n: int, k: int, sigma: float
+                    ) -> tuple[np.ndarray, np.ndarray, int, int]:
+    """Eigenpairs of i std for the ``k`` eigenvalues on each side of -sigma, and their indices.
+
+    omega = 0 of the system sits at -sigma in the turning frame, an unknown
+    number of eigenvalues from the middle of the spectrum: one window of 3k
+    from the middle, on the side of -sigma, holds it unless many
+    eigenvalues lie between 0 and -sigma. Otherwise all eigenvalues are
+    found first (values only) to place it.
+    """
+    size = 2 * n
+    h = 1j * std
+    if sigma > 0:
+        lo_w, hi_w = max(0, n - 2 * k), min(size, n + k) - 1
+    else:
+        lo_w, hi_w = max(0, n - k), min(size, n + 2 * k) - 1
+    with one_blas_thread():
+        omega, vec = scipy.linalg.eigh(h, subset_by_index=[lo_w, hi_w], driver="evr",
+                                       check_finite=False)
+    mid = lo_w + int(np.searchsorted(omega, -sigma))
+    lo, hi = max(0, mid - k), min(size, mid + k) - 1
+    if lo >= lo_w and hi <= hi_w:
+        return omega[lo - lo_w:hi - lo_w + 1], vec[:, lo - lo_w:hi - lo_w + 1], lo, hi
+    with one_blas_thread():
+        every = scipy.linalg.eigvalsh(h, driver="evr", check_finite=False)
+        mid = int(np.searchsorted(every, -sigma))
+        lo, hi = max(0, mid - k), min(size, mid + k) - 1
+        omega, vec = scipy.linalg.eigh(h, subset_by_index=[lo, hi], driver="evr",
+                                       check_finite=False)
+    return omega, vec, lo, hi
+
+
+#: Generalised eigenvectors of (K, M) whose Rayleigh quotients rule shifts
+#: out in :func:`_definite_shift` before any factorisation.
+_SHIFT_WITNESSES = 10
+
+
 def _definite_shift(stiff: np.ndarray, gyro: np.ndarray, mass: np.ndarray,
                     shifts: tuple[float, ...]) -> tuple[float, np.ndarray] | None:
-    """The first sigma of ``shifts`` with K + i sigma G - sigma^2 M definite, and its factor."""
-    for sigma in shifts:
+    """The first sigma of ``shifts`` with K + i sigma G - sigma^2 M definite, and its factor.
+
+    Where the first fails, each vector x of a few lowest modes of (K, M)
+    rules out every sigma with x^H K_s x = a + sigma b - sigma^2 c <= 0 (a
+    proof that K_s is not definite), so only the survivors are factorised:
+    an unstable block (no sigma works) cost 62 factorisations, 80 ms on
+    rotor4-soft's K = 1 block, and now costs one eigen-solve of K and M.
+    """
+    def factor(sigma: float) -> np.ndarray | None:
         shifted = stiff + 1j * sigma * gyro - sigma * sigma * mass
         try:
-            return float(sigma), np.linalg.cholesky(0.5 * (shifted + shifted.conj().T))
+            return np.linalg.cholesky(0.5 * (shifted + shifted.conj().T))
         except np.linalg.LinAlgError:
-            continue
+            return None
+
+    if not shifts:
+        return None
+    found = factor(shifts[0])
+    if found is not None:
+        return float(shifts[0]), found
+    n = stiff.shape[0]
+    with one_blas_thread():
+        _, x = scipy.linalg.eigh(0.5 * (stiff + stiff.conj().T), 0.5 * (mass + mass.conj().T),
+                                 subset_by_index=[0, min(_SHIFT_WITNESSES, n) - 1],
+                                 check_finite=False)
+    a = np.einsum("ij,ik,kj->j", x.conj(), stiff, x).real
+    b = np.einsum("ij,ik,kj->j", x.conj(), 1j * gyro, x).real
+    c = np.einsum("ij,ik,kj->j", x.conj(), mass, x).real
+    rest = np.asarray(shifts[1:], dtype=float)
+    possible = np.all(a + rest[:, None] * b - rest[:, None] ** 2 * c > 0, axis=1)
+    for sigma in rest[possible]:
+        found = factor(float(sigma))
+        if found is not None:
+            return float(sigma), found
     return None

@@ -46,6 +46,7 @@ their kind.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -340,4 +341,31 @@ def _adapt_cluster(basis: np.ndarray, blade_index: np.ndarray, weights: np.ndarr
     coef = np.array([picked[o] for o in order])  # (c, c)
     if abs(np.linalg.det(coef)) < 1e-8:
         return basis
-    return coef @ basis
+    return _keep_pairing(basis, coef @ basis, blades, blade_index, bw)
+
+
+def _keep_pairing(basis: np.ndarray, new: np.ndarray, blades: np.ndarray,
+                  blade_index: np.ndarray, bw: np.ndarray) -> np.ndarray:
+    """``new`` reordered so that each row replaces the row of ``basis`` it overlaps most.
+
+    A cluster is degenerate only to ``rtol``: its eigenvalues still differ,
+    and each must keep the shape it came with (two modes of different K
+    3e-7 Hz apart, each already pure, came back swapped, so that one K's
+    label landed on the other's frequency).
+    """
+    c = basis.shape[0]
+    fresh = new[:, blade_index]
+    overlap = np.abs(np.einsum("akd,d,bkd->ab", blades.conj(), bw, fresh))
+    norm_a = np.sqrt(np.einsum("akd,d,akd->a", blades.conj(), bw, blades).real)
+    norm_b = np.sqrt(np.einsum("akd,d,akd->a", fresh.conj(), bw, fresh).real)
+    overlap = overlap / (np.outer(norm_a, norm_b) + 1e-300)
+    if c <= 6:
+        perm = max(itertools.permutations(range(c)),
+                   key=lambda p: sum(overlap[i, p[i]] for i in range(c)))
+    else:
+        perm, free = [], set(range(c))
+        for i in range(c):
+            j = max(sorted(free), key=lambda j: overlap[i, j])
+            perm.append(j)
+            free.discard(j)
+    return new[list(perm)]
