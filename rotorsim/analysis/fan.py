@@ -12,6 +12,7 @@ from rotorsim.analysis.sweep import (
     default_workers,
     import_in_background,
     local_solver,
+    share_model,
     start_workers,
     sweep,
     worker_pool,
@@ -92,6 +93,7 @@ def fan(
         # (0.7-1.2 s) would otherwise follow the sweep; imported while the
         # workers compute instead, once they are forked (a thread alive at a
         # fork could leave the child an import lock held for ever).
+        share_model(xml, rotor.model)
         start_workers(pool)
         import_in_background("scipy.optimize")
         results = sweep(xml, speeds_hz, n_modes=solved, progress=progress, pool=pool)

@@ -80,6 +80,16 @@ def _model(xml: str) -> mujoco.MjModel:
     return _MODELS[xml]
 
 
+def share_model(xml: str, model: mujoco.MjModel) -> None:
+    """Hand workers forked after this call ``model``, compiled from ``xml``, ready.
+
+    Each worker would otherwise compile the text again (0.17 s for the
+    4 x 32 rotor, at the start of its first task).
+    """
+    _MODELS.clear()
+    _MODELS[xml] = model
+
+
 def _chunk(args: tuple[str, list[float], int]) -> list[Modes | FailedSpeed] | SweepError:
     xml, speeds, n_modes = args
     # Whatever goes wrong comes back as a value, never as an exception: an

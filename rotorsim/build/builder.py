@@ -196,9 +196,12 @@ def _add_scenery(spec: mujoco.MjSpec, rotor: RotorSpec) -> None:
     Visual only: the floor has no mass and collides with nothing.
     """
     extent = _extent(rotor)
+    # A smooth gradient needs few texels: at 512 x 512 per face the sky cost
+    # 39 of the 51 ms of every compile (twice per build: to_xml compiles
+    # too); at 128 it costs 2.5 ms and renders the same (bilinear filtering).
     spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
                      builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=[0.45, 0.6, 0.75],
-                     rgb2=[0.05, 0.05, 0.1], width=512, height=3072)
+                     rgb2=[0.05, 0.05, 0.1], width=128, height=768)
     spec.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D,
                      builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, rgb1=[0.25, 0.3, 0.35],
                      rgb2=[0.18, 0.22, 0.26], width=512, height=512)
