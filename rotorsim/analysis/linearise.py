@@ -231,9 +231,21 @@ def _analytic_vel(model: mujoco.MjModel, data: mujoco.MjData, eq: Equilibrium,
             "accel_v": np.ascontiguousarray(sol_v.T[keep]),
             "stiffness": -np.ascontiguousarray(dgdq[:, keep].T),
             "damping": -np.ascontiguousarray(dfdv[:, keep].T),
-            "mass": np.ascontiguousarray(full[keep][:, keep]),
+            "mass": _submatrix(full, keep),
             "cyclic": None if cyc is None else _restrict(cyc, keep),
             "cyclic_note": note, "differenced": how}
+
+
+def _submatrix(matrix: np.ndarray, keep: np.ndarray) -> np.ndarray:
+    """``matrix[keep][:, keep]``, C-contiguous; by slicing where ``keep`` is a run.
+
+    Fancy indexing of both axes took 9 ms on the 518 DOFs of the 4 x 32
+    rotor, slicing 0.3 ms (the retained DOFs are all but the drive).
+    """
+    if keep.size and np.array_equal(keep, np.arange(keep[0], keep[0] + keep.size)):
+        run = slice(int(keep[0]), int(keep[0]) + keep.size)
+        return np.ascontiguousarray(matrix[run, run])
+    return np.ascontiguousarray(matrix[np.ix_(keep, keep)])
 
 
 def _cyclic_columns(model: mujoco.MjModel, data: mujoco.MjData, state: SimpleNamespace,

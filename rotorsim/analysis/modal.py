@@ -324,10 +324,8 @@ _SHIFT_FRACTIONS = tuple(sorted((s * f for f in np.arange(0.05, 1.51, 0.05) for 
                                 key=lambda x: (abs(abs(x) - 0.65), -x)))
 
 
-#: Largest state of one nodal diameter solved densely when it is not
-#: conservative (an unstable or damped block): above it one shift-invert
-#: Krylov space is 5-8x faster (rotor4-soft's K = 1 block in its unstable
-#: band, 260 states: 30-50 ms against 230 ms).
+#: Largest non-conservative (unstable, damped) block solved densely; above it one
+#: Krylov space is 5-8x faster (rotor4-soft's unstable K = 1 block: 30-50 vs 230 ms).
 _BLOCK_DENSE_LIMIT = 200
 
 
@@ -424,8 +422,8 @@ def _quadratic(vec: np.ndarray, matrix: np.ndarray) -> np.ndarray:
 
 
 def label_eigenpairs(lin: LinearSystem, lam: np.ndarray, vec: np.ndarray, *,
-                     identical_blades: bool | None = None, weights: np.ndarray | None = None
-                     ) -> tuple[np.ndarray, tuple[ModeLabel, ...]]:
+                     identical_blades: bool | None = None, weights: np.ndarray | None = None,
+                     pure: bool = False) -> tuple[np.ndarray, tuple[ModeLabel, ...]]:
     """Normalised shapes and labels of eigenpairs of ``lin``.
 
     Parameters
@@ -442,6 +440,9 @@ def label_eigenpairs(lin: LinearSystem, lam: np.ndarray, vec: np.ndarray, *,
         nodal diameter or whirl in the labels.
     weights : numpy.ndarray, optional
         (n_dof,) energy weights; default :func:`energy_weights`.
+    pure : bool
+        The vectors are pure nodal diameters (solved per K): no cluster is
+        re-based (9-15 ms per speed on the 4 x 32 rotor).
 
     Returns
     -------
@@ -461,7 +462,7 @@ def label_eigenpairs(lin: LinearSystem, lam: np.ndarray, vec: np.ndarray, *,
     n_blades = len(blade_columns(lin.dof_names))
     symmetric = identical_blades and n_blades > 1
     index = blade_dof_index(lin.dof_names)[1] if symmetric else None
-    if index is not None:
+    if index is not None and not pure:
         vec = symmetry_adapt(lam, vec, index, k)
     kinds = _kinds(lin.dof_names)
     energy = np.abs(vec) ** 2 * k
@@ -553,12 +554,12 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact", *,
     ir = ir[:n_modes]
     n_blades = len(blade_columns(lin.dof_names))
     notes = tuple(sol.notes)
+    per_k = bool(sol.notes) and sol.notes[0].startswith(_PER_K)
     if n_blades < 2:
         reason = ""
     elif identical_blades is None:
         # Solved per nodal diameter: the matrices commute with the blade-to-
         # blade turn to 1e-6, a closer check than the diagonals compared there.
-        per_k = bool(sol.notes) and sol.notes[0].startswith(_PER_K)
         reason = "" if per_k else blade_differences(lin)
     else:
         reason = "" if identical_blades else "the caller says so"
@@ -575,10 +576,10 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact", *,
     weights = energy_weights(lin)
     same = not reason
     shapes, labels = label_eigenpairs(lin, lam[io], vec[:, io].T, identical_blades=same,
-                                      weights=weights)
+                                      weights=weights, pure=per_k)
     lam_r = lam[ir].real + 0j
     shapes_r, labels_r = label_eigenpairs(lin, lam_r, vec[:, ir].T, identical_blades=same,
-                                          weights=weights)
+                                          weights=weights, pure=per_k)
     return Modes(
         speed_hz=lin.speed_hz,
         method=lin.linearisation if eigen_method == "exact" else f"{lin.linearisation}-log",
