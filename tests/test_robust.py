@@ -133,8 +133,10 @@ def test_unpicklable_worker_exception_does_not_hang(monkeypatch):
     monkeypatch.setattr(sweep_mod, "_walk", _raise_unpicklable)
     xml = to_xml(rotorsim.load_case("princeton-blade").with_bodies(4))
     t0 = time.perf_counter()
-    with pytest.raises(SweepError, match=r"at 0-0\.5 Hz: _Unpicklable: boom"):
-        sweep_mod.sweep(xml, np.arange(0, 2.0, 0.1), workers=2)
+    # The first task's speeds are named: 0 ... 0.1 (_CHUNK - 1) Hz.
+    last = f"{0.1 * (sweep_mod._CHUNK - 1):g}".replace(".", r"\.")
+    with pytest.raises(SweepError, match=rf"at 0-{last} Hz: _Unpicklable: boom"):
+        sweep_mod.sweep(xml, np.round(np.arange(0, 2.0, 0.1), 6), workers=2)
     assert time.perf_counter() - t0 < 30
 
 

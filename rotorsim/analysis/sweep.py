@@ -41,7 +41,11 @@ __all__ = [
     "sweep",
 ]
 
-_CHUNK = 6
+#: Speeds per task. A cold equilibrium costs no more than a continued one
+#: (22 against 25 ms on rotor4-soft at 4.45 Hz), so small tasks lose nothing
+#: and balance the workers: the fan of rotor4-soft took 9.3 s with 2, 11.0 s
+#: with 6, whose last task ran alone for 0.9 s.
+_CHUNK = 2
 
 
 def default_workers() -> int:
@@ -213,7 +217,7 @@ def sweep(
         Worker processes to use (and leave running) instead of a pool made
         for this call; ``model`` must then be MJCF text.
     chunk : int, optional
-        Speeds per task (default 6: a worker walks them in order, each from
+        Speeds per task (default 2: a worker walks them in order, each from
         the previous one's equilibrium).
 
     Returns
