@@ -159,3 +159,13 @@ def test_krylov_that_cannot_vouch_falls_back_to_dense(monkeypatch):
     assert "krylov" in sol.notes[0]
     np.testing.assert_allclose(np.sort_complex(sol.eigenvalues), np.sort_complex(lam),
                                rtol=1e-8, atol=0)
+
+
+def test_krylov_space_too_large_goes_dense_without_a_fallback_note():
+    # 40 modes of a 300-state block: the space would be 190 vectors, more than
+    # half the state, so the dense solver answers at once (and says nothing).
+    a, lam = _nonnormal(300, 3)
+    sol = eigsolve.lowest_modes(a, 150, 40, dense_limit=100)
+    assert sol.solver == "dense" and sol.notes == ()
+    np.testing.assert_allclose(np.sort_complex(sol.eigenvalues), np.sort_complex(lam),
+                               rtol=1e-8, atol=0)

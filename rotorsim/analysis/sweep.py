@@ -177,7 +177,10 @@ def start_workers(pool: ProcessPoolExecutor) -> None:
     submission and none later, so after this call threads of the parent are
     safe (no child inherits a lock one of them holds).
     """
-    pool.submit(int).result()
+    try:
+        pool.submit(int).result()
+    except BrokenProcessPool as exc:
+        raise SweepError(f"sweep worker died: {_one_line(exc)}") from None
 
 
 def import_in_background(name: str) -> threading.Thread:

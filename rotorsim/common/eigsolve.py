@@ -225,6 +225,9 @@ def lowest_modes(matrix: np.ndarray, n_dof: int, n_want: int, *,
     notes: list[str] = []
     if size <= DENSE_LIMIT:
         dim = 2 * k + 10
+        if dim >= size // 2:
+            # A space of half the state buys nothing over the dense solver.
+            return _dense(matrix, n_dof)
         while dim < size // 2:
             sol = _krylov(matrix, n_dof, k, _SHIFTS[0], dim)
             if sol is not None:
