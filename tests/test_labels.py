@@ -82,6 +82,38 @@ def test_symmetry_adapt_keeps_each_eigenvalue_with_its_shape(order):
                                * np.linalg.norm(out, axis=1), rtol=1e-12, atol=0)
 
 
+def test_near_coincident_modes_of_different_k_keep_their_branches():
+    # Regression: a K1 and a K2 mode within 1e-6 of each other formed one
+    # degenerate cluster, so the frequency tie-break, not the shapes, decided
+    # which branch got which, and the K1 branch went on with the K2 mode.
+    # Modes of different K do not mix.
+    k1, k2 = _label(1, "regressive"), _label(2)
+    shapes = {1: np.array([1.0, 0.0], dtype=complex), 2: np.array([0.0, 1.0], dtype=complex)}
+
+    def at(speed, freqs_by_k):
+        order = sorted(freqs_by_k, key=lambda k: freqs_by_k[k])
+        return Modes(speed_hz=speed, method="synthetic",
+                     eigenvalues=2j * np.pi * np.array([freqs_by_k[k] for k in order]),
+                     dof_names=("q0", "q1"), shapes=np.array([shapes[k] for k in order]),
+                     labels=tuple(k1 if k == 1 else k2 for k in order), n_blades=N_BLADES,
+                     fingerprint="", weights=np.ones(2))
+
+    # rotor4-soft's lag K1 regressive and lag K2 frequencies [Hz] from 2.5 to
+    # 3.1 Hz (fan, 32 bodies): K1 stays below K2, within 1e-6 of it at 2.7,
+    # 2.8 and 2.9 Hz, where by frequency alone the pair would rather swap.
+    speeds = [2.5, 2.6, 2.7, 2.8, 2.9, 3.0, 3.1]
+    f1 = [2.76870293920158, 2.7842021444263656, 2.8000157336478844, 2.8161538184714034,
+          2.832608633052487, 2.849356228802316, 2.8663571987950927]
+    f2 = [2.7687775578247096, 2.7842183928078543, 2.800017131133084, 2.8161538194240103,
+          2.832608918075389, 2.849363345093352, 2.866398514054227]
+    found = [at(s, {1: a, 2: b}) for s, a, b in zip(speeds, f1, f2, strict=True)]
+    diagram = track("synthetic", speeds, found, n_modes=2)
+    by_k = {b.nodal_diameter: b for b in diagram.branches}
+    np.testing.assert_allclose(by_k[1].frequency_hz, f1, rtol=1e-14, atol=0)
+    np.testing.assert_allclose(by_k[2].frequency_hz, f2, rtol=1e-14, atol=0)
+    assert by_k[1].whirls == ("regressive",) * 7 and not by_k[1].ambiguous.any()
+
+
 # --- per branch --------------------------------------------------------------------------
 
 

@@ -192,14 +192,24 @@ def _weights(m: Modes) -> np.ndarray:
 
 def _clusters(m: Modes) -> list[list[int]]:
     lam = m.eigenvalues
-    out: list[list[int]] = []
+    runs: list[list[int]] = []
     for i in range(len(lam)):
         # Whole complex eigenvalues: a coalesced pair sigma +- i w is not
         # degenerate (its modes grow and decay), a 1K pair at n = 0 is.
-        if out and abs(lam[i] - lam[out[-1][-1]]) <= DEGENERATE_RTOL * max(abs(lam[i]), 1e-12):
-            out[-1].append(i)
+        if runs and abs(lam[i] - lam[runs[-1][-1]]) <= DEGENERATE_RTOL * max(abs(lam[i]), 1e-12):
+            runs[-1].append(i)
         else:
-            out.append([i])
+            runs.append([i])
+    # Modes of different nodal diameters do not mix (their shapes are pure in
+    # K): a near-coincidence of a K1 and a K2 mode is two clusters, told apart
+    # by their MAC, not one whose members the frequency order would assign.
+    out: list[list[int]] = []
+    for run in runs:
+        ks = [m.labels[i].nodal_diameter for i in run] if len(m.labels) == len(lam) else []
+        if len(run) < 2 or not ks or any(k is None for k in ks):
+            out.append(run)
+            continue
+        out.extend([i for i, k in zip(run, ks, strict=True) if k == kk] for kk in dict.fromkeys(ks))
     return out
 
 
