@@ -22,7 +22,8 @@ def test_modes_json(capsys):
     assert [x["frequency_hz"] for x in m] == sorted(x["frequency_hz"] for x in m)
     first = m[0]
     assert set(first) == {"frequency_hz", "growth_rate_per_s", "damping_ratio", "family",
-                          "order", "nodal_diameter", "whirl", "shares"}
+                          "order", "nodal_diameter", "whirl", "axis", "shares"}
+    assert first["axis"] is None  # a support mode's axis; a blade has none
     assert first["family"] == "flap" and first["order"] == 1 and first["nodal_diameter"] is None
     # 8 bodies: the chain's error grows as 1/N^2, 16x the 32-body 0.03 %.
     assert first["frequency_hz"] == pytest.approx(read_table("table7_blade_n0")[0].gyrblad_hz,

@@ -101,3 +101,14 @@ def test_tracking_without_weights_is_an_error():
         mac_matrix(without, with_w)
     with pytest.raises(ValueError, match="no energy weights"):
         track("t", [0.0, 1.0], [with_w, without])
+
+
+def test_json_rows_carry_the_support_axis():
+    # `axis` was on ModeLabel but missing from to_dict (modes --json): a
+    # support mode's row now names its axis, every other row has null.
+    m = mbs_modes(build_model(load_case("hammond-1974")), 3.0, n_modes=8)
+    rows = m.to_dict()["modes"]
+    assert [r["axis"] for r in rows] == [lab.axis for lab in m.labels]
+    support = [r for r in rows if r["family"] == "support"]
+    assert support and all(r["axis"] in ("x", "y") for r in support)
+    assert all(r["axis"] is None for r in rows if r["family"] != "support")

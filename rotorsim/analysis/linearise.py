@@ -310,10 +310,16 @@ def _symmetry(model: mujoco.MjModel) -> tuple[Cyclic | None, str]:
     return (None, why) if why else (cyc, "")
 
 
+def _row_of(size: int, keep: np.ndarray) -> np.ndarray:
+    """Position of each of ``size`` DOFs among the retained ``keep`` (-1 if struck)."""
+    row_of = np.full(size, -1, dtype=int)
+    row_of[keep] = np.arange(keep.size)
+    return row_of
+
+
 def _restrict(cyc: Cyclic, keep: np.ndarray) -> Cyclic:
     """``cyc`` (on all DOFs) on the retained DOFs ``keep``."""
-    pos = np.full(cyc.size, -1, dtype=int)
-    pos[keep] = np.arange(keep.size)
+    pos = _row_of(cyc.size, keep)
     return Cyclic(pos[cyc.index], tuple((int(pos[x]), int(pos[y])) for x, y in cyc.pairs),
                   int(keep.size), cyc.sign)
 
@@ -333,8 +339,7 @@ def _cyclic_rows(cyc: Cyclic, keep: np.ndarray, rows_of: Any, *, direct: Any = N
     reason).
     """
     index, n_b = cyc.index, cyc.n_blades
-    row_of = np.full(cyc.size, -1, dtype=int)
-    row_of[keep] = np.arange(keep.size)
+    row_of = _row_of(cyc.size, keep)
     others = set(int(i) for i in index[1:].ravel())
     direct_dofs = np.array([j for j in keep if int(j) not in others], dtype=int)
     out = np.zeros((keep.size, cyc.size))
@@ -394,8 +399,7 @@ def _cyclic_rows(cyc: Cyclic, keep: np.ndarray, rows_of: Any, *, direct: Any = N
 def _cyclic_solve(model: mujoco.MjModel, data: mujoco.MjData, cyc: Cyclic, keep: np.ndarray,
                   rhs: np.ndarray, out: np.ndarray) -> None:
     """Rows of M^-1 ``rhs`` into ``out``: solved for all but blades 1 ... N-1, turned for those."""
-    row_of = np.full(cyc.size, -1, dtype=int)
-    row_of[keep] = np.arange(keep.size)
+    row_of = _row_of(cyc.size, keep)
     others = np.zeros(cyc.size, dtype=bool)
     others[cyc.index[1:].ravel()] = True
     direct = row_of[keep[~others[keep]]]

@@ -350,9 +350,10 @@ class Modes(EigenvalueViews):
 def _row(lab: ModeLabel | None) -> dict[str, Any]:
     if lab is None:
         return {"family": None, "order": None, "nodal_diameter": None, "whirl": None,
-                "shares": {}}
+                "axis": None, "shares": {}}
     return {"family": lab.family, "order": lab.order, "nodal_diameter": lab.nodal_diameter,
-            "whirl": lab.whirl, "shares": {k: round(v, 6) for k, v in lab.shares.items()}}
+            "whirl": lab.whirl, "axis": lab.axis,
+            "shares": {k: round(v, 6) for k, v in lab.shares.items()}}
 
 
 def _cols(lab: ModeLabel | None, rotor: bool) -> str:
