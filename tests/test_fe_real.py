@@ -549,3 +549,28 @@ def test_timoshenko_needs_shear_stiffness():
         fe_modes(TAPERED, 1.0, shear="timoshenko", n_modes=2, n_elements=4)
     with pytest.raises(ValueError, match="axial_force"):
         richardson(TAPERED, 1.0, 3, axial_force="midpoint")
+
+
+@pytest.mark.parametrize(("case", "speed_hz"), [("princeton-blade", 6.0), ("tapered-blade", 4.0)])
+def test_fe_takes_blade_dofs_like_the_chain(case, speed_hz):
+    """blade.dofs = flap, lag: the chain has no axial or torsion joints (rigid in both);
+    the FE now strikes u and alpha to match (before, it kept every field, and its lag 1
+    carried the elongation coupling the chain lacked: 2.9e-3 and 6.3e-4 off)."""
+    from rotorsim import build_model, mbs_modes
+
+    rotor = load_case(case)
+    full = dataclasses.replace(rotor, blade=dataclasses.replace(rotor.blade, n_bodies=64))
+    cut = dataclasses.replace(full, blade=dataclasses.replace(full.blade, dofs=("flap", "lag")))
+    fe_full, fe_cut = (fe_modes(r, speed_hz, n_modes=6) for r in (full, cut))
+    mbs = mbs_modes(build_model(cut), speed_hz, n_modes=6)
+
+    def lag1(m):
+        return next(f for f, lab in zip(m.frequencies_hz, m.labels, strict=True)
+                    if (lab.family, lab.order) == ("lag", 1))
+
+    # A second method: the 64-body chain, within its discretisation (measured 2.2e-4, 1.1e-4).
+    assert lag1(fe_cut) == pytest.approx(lag1(mbs), rel=3e-4, abs=0)
+    # The cut is real: without it the FE's lag 1 sits 2.7e-3 and 7.4e-4 lower.
+    assert lag1(fe_full) < lag1(fe_cut) * (1 - 5e-4)
+    assert all(lab.shares.get("axial", 0.0) == 0.0 and lab.shares.get("torsion", 0.0) == 0.0
+               for lab in fe_cut.labels)

@@ -28,7 +28,12 @@ import scipy.sparse as sp
 from numpy.typing import NDArray
 
 from rotorsim.build.physics import hub_stiffness
-from rotorsim.reference.fe_assembly import NODE_DOFS, Assembly, section_terms
+from rotorsim.reference.fe_assembly import (
+    NODE_DOFS,
+    Assembly,
+    rigid_node_dofs,
+    section_terms,
+)
 from rotorsim.reference.fe_kinematics import (
     Expansion,
     Rotation,
@@ -492,6 +497,12 @@ def assemble_rotor(rotor: RotorSpec, speed_hz: float, n_elements: int, opts: FeO
                                   "K": (hm[2][:6, :6] + k_spring)[None], "D": c_hub[None],
                                   "hub": k_spring[None]})
     free = np.concatenate([np.flatnonzero(~rigid), np.arange(6, n_full)])
+    held = np.zeros(n_full, dtype=bool)
+    for bl, (start, end) in zip(blades, slices, strict=True):
+        gone = rigid_node_dofs(bl.blade.dofs)
+        held[start:end] = [n.rsplit("/", 2)[1].startswith("node") and n.rsplit("/", 1)[1] in gone
+                           for n in names[start:end]]
+    free = free[~held[free]]
     full = {key: sink.build(key, n_full) for key in ("M", "G", "K", "D", "hub", *_KINDS)}
     # The forms are symmetric (G skew) by construction, but not to the last
     # bit: round-off asymmetry splits the exactly degenerate pairs of a
