@@ -36,6 +36,7 @@ __all__ = [
     "NODE_DOF_KINDS",
     "Assembly",
     "assemble",
+    "held_node_dofs",
     "section_terms",
 ]
 
@@ -43,21 +44,22 @@ __all__ = [
 NODE_DOFS: tuple[str, ...] = ("u", "v", "w", "alpha", "vp", "wp")
 #: Elastic-energy kind of each node DOF.
 NODE_DOF_KINDS: tuple[str, ...] = ("axial", "lag", "flap", "torsion", "lag", "flap")
-def rigid_node_dofs(dofs: tuple[str, ...]) -> frozenset[str]:
-    """Node DOFs (:data:`NODE_DOFS`) held at zero for a blade with ``blade.dofs`` = ``dofs``.
-
-    The chain has no joint of a kind left out of ``dofs`` (it is rigid in
-    that kind); the FE strikes that kind's node DOFs to match (lag: v and
-    v', flap: w and w', axial: u, torsion: alpha).
-    """
-    return frozenset(d for d, kind in zip(NODE_DOFS, NODE_DOF_KINDS, strict=True)
-                     if kind not in dofs)
-
-
 #: Kinds of the elastic strain energy (the keys of the energy shares).
 KINDS: tuple[str, ...] = ("axial", "torsion", "flap", "lag", "hub")
 #: Rules for the centrifugal axial force in the geometric stiffness.
 AXIAL_FORCE_RULES: tuple[str, ...] = ("midpoint", "exact")
+
+
+def held_node_dofs(dofs: tuple[str, ...], size: int) -> NDArray[np.bool_]:
+    """(size,) True at the node DOFs held at zero, for a blade with ``blade.dofs`` = ``dofs``.
+
+    ``size`` DOFs of consecutive nodes, each in :data:`NODE_DOFS` order. The
+    chain has no joint of a kind left out of ``dofs`` (it is rigid in that
+    kind); the FE strikes that kind's node DOFs to match (lag: v and v',
+    flap: w and w', axial: u, torsion: alpha).
+    """
+    gone = [i for i, kind in enumerate(NODE_DOF_KINDS) if kind not in dofs]
+    return np.isin(np.arange(size) % len(NODE_DOFS), gone)
 
 _N_GAUSS = 5
 
@@ -369,9 +371,8 @@ def assemble(rotor: RotorSpec, speed_hz: float, n_elements: int, axial_force: st
         vals[kind].append(np.zeros(36))
     row, col = np.concatenate(rows), np.concatenate(cols)
     free = np.concatenate([np.flatnonzero(~rigid), np.arange(6, n_full)])
-    held = [NODE_DOFS.index(d) for d in rigid_node_dofs(blade.dofs)]
-    if held:
-        free = free[(free < 6) | ~np.isin((free - 6) % len(NODE_DOFS), held)]
+    held = np.concatenate([np.zeros(6, dtype=bool), held_node_dofs(blade.dofs, n_full - 6)])
+    free = free[~held[free]]
 
     def build(values: list[NDArray[np.float64]] | NDArray[np.float64]) -> sp.csc_matrix:
         data = np.concatenate(values) if isinstance(values, list) else values

@@ -31,7 +31,7 @@ from rotorsim.build.physics import hub_stiffness
 from rotorsim.reference.fe_assembly import (
     NODE_DOFS,
     Assembly,
-    rigid_node_dofs,
+    held_node_dofs,
     section_terms,
 )
 from rotorsim.reference.fe_kinematics import (
@@ -499,9 +499,9 @@ def assemble_rotor(rotor: RotorSpec, speed_hz: float, n_elements: int, opts: FeO
     free = np.concatenate([np.flatnonzero(~rigid), np.arange(6, n_full)])
     held = np.zeros(n_full, dtype=bool)
     for bl, (start, end) in zip(blades, slices, strict=True):
-        gone = rigid_node_dofs(bl.blade.dofs)
-        held[start:end] = [n.rsplit("/", 2)[1].startswith("node") and n.rsplit("/", 1)[1] in gone
-                           for n in names[start:end]]
+        # A blade's hinge DOFs come first, then its nodes' (dof_names).
+        nodes = start + len(bl.hinge_dofs)
+        held[nodes:end] = held_node_dofs(bl.blade.dofs, end - nodes)
     free = free[~held[free]]
     full = {key: sink.build(key, n_full) for key in ("M", "G", "K", "D", "hub", *_KINDS)}
     # The forms are symmetric (G skew) by construction, but not to the last
