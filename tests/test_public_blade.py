@@ -51,6 +51,7 @@ import pytest
 from rotorsim.analysis import mbs_modes
 from rotorsim.build import build_model
 from rotorsim.cases import load_case
+from tests.helpers import freq_of
 
 CASE = "nrel5mw-blade"
 RATED_HZ = 12.1 / 60.0            # rated rotor speed 12.1 rpm
@@ -92,18 +93,11 @@ def model(rotor):
     return build_model(rotor)
 
 
-def _freq(result, family: str, order: int) -> float:
-    hits = [f for f, lab in zip(result.frequencies_hz, result.labels, strict=True)
-            if lab is not None and (lab.family, lab.order) == (family, order)]
-    assert len(hits) == 1, (family, order, [(lab.family, lab.order) for lab in result.labels])
-    return float(hits[0])
-
-
 def _check_in_spread(result, published: dict, what: str, margin: float = 0.0) -> None:
     for key, values in published.items():
         values = np.atleast_1d(values)
         lo, hi = values.min() * (1 - margin), values.max() * (1 + margin)
-        f = _freq(result, *key)
+        f = freq_of(result, *key)
         assert lo <= f <= hi, (f"{what} {key[0]} {key[1]}: rotorsim {f:.4f} Hz outside the "
                                f"published {values.min():.4f} .. {values.max():.4f} Hz "
                                f"(+-{margin:.1%})")
@@ -152,7 +146,7 @@ def test_edge_1_at_rated_speed_known_discrepancy(model, rotor):
     top = max(max(BEAMDYN_RATED[("lag", 1)]), PYBMODES_RATED[("lag", 1)])
     for result in (mbs_modes(model, RATED_HZ, n_modes=4),
                    fe_modes(rotor, RATED_HZ, n_elements=48, n_modes=4)):
-        f = _freq(result, "lag", 1)
+        f = freq_of(result, "lag", 1)
         assert top < f <= top * 1.0025, f
 
 
@@ -173,7 +167,7 @@ def test_mbs_and_fe_agree(model, rotor):
         a = mbs_modes(model, speed, n_modes=8)
         b = fe_modes(rotor, speed, n_elements=48, n_modes=8)
         for lab, f in zip(a.labels, a.frequencies_hz, strict=True):
-            assert _freq(b, lab.family, lab.order) == pytest.approx(f, rel=2e-3, abs=0), lab
+            assert freq_of(b, lab.family, lab.order) == pytest.approx(f, rel=2e-3, abs=0), lab
 
 
 def test_default_drive_armature_holds_the_rotor(rotor):
@@ -182,4 +176,4 @@ def test_default_drive_armature_holds_the_rotor(rotor):
 
     a = mbs_modes(build_model(rotor), 0.0, n_modes=4)
     b = fe_modes(rotor, 0.0, n_elements=48, n_modes=4)
-    assert _freq(a, "lag", 1) == pytest.approx(_freq(b, "lag", 1), rel=2e-3, abs=0)
+    assert freq_of(a, "lag", 1) == pytest.approx(freq_of(b, "lag", 1), rel=2e-3, abs=0)

@@ -38,18 +38,16 @@ MBS: the case's 48 bodies (within 0.06 % of 96 bodies for these modes). FE:
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from rotorsim.analysis import mbs_modes
 from rotorsim.build import build_model
 from rotorsim.cases import load_case
+from tests.data.iea15mw import make_case
+from tests.helpers import freq_of
 
 CASE = "iea15mw-blade"
-DATA = Path(__file__).resolve().parent / "data" / "iea15mw"
 RATED_HZ = 7.56 / 60.0          # maximum rotor speed 7.56 rpm (NREL/TP-5000-75698)
 
 HAWC2_NOFPM_NOTORSION = (0.538160, 0.637664, 1.65780, 2.02383, 3.38498, 4.38104,
@@ -78,37 +76,22 @@ def parked(rotor):
             fe_modes(rotor, 0.0, n_elements=48, n_modes=8))
 
 
-def _freq(result, family: str, order: int) -> float:
-    hits = [f for f, lab in zip(result.frequencies_hz, result.labels, strict=True)
-            if lab is not None and (lab.family, lab.order) == (family, order)]
-    assert len(hits) == 1, (family, order, [(lab.family, lab.order) for lab in result.labels])
-    return float(hits[0])
-
-
-def _converter():
-    spec = importlib.util.spec_from_file_location("iea15mw_make_case", DATA / "make_case.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def test_case_is_the_conversion_of_the_hawc2_files(rotor):
-    conv = _converter()
-    length, cols = conv.sections()
+    length, cols = make_case.sections()
     b = rotor.blade
     assert rotor.n_blades == 1 and rotor.hub is None
-    assert b.length == length and b.root_offset == conv.HUB_LENGTH
+    assert b.length == length and b.root_offset == make_case.HUB_LENGTH
     for key, values in cols.items():
         np.testing.assert_allclose(getattr(b.sections, key), values, rtol=1e-11, atol=0,
                                    err_msg=key)
     # Root row of set 1 of the st file, as printed there.
-    st = conv.read_st()
+    st = make_case.read_st()
     assert st.shape == (20, 19) and st[0, 1] == 3176.5747016 and st[-1, 0] == length
     assert b.sections.mass_per_length[0] == 3176.5747016
     assert b.sections.ei_flap[0] == pytest.approx(1.88771630073e10 * 7.66163678582,
                                                   rel=1e-11, abs=0)
     # Set 2 (the HAWC2 model's) differs from set 1 only in G, 1e7 times larger.
-    st2 = conv.read_st(set_no=2)
+    st2 = make_case.read_st(set_no=2)
     np.testing.assert_array_equal(np.delete(st2, 9, axis=1), np.delete(st, 9, axis=1))
     np.testing.assert_allclose(st2[:, 9] / st[:, 9], 1e7, rtol=1e-12, atol=0)
 
@@ -117,7 +100,7 @@ def test_flap_1_and_edge_1_within_all_published_codes(parked):
     for result in parked:
         for i, key in enumerate(MODES[:2]):
             values = _published(i)
-            f = _freq(result, *key)
+            f = freq_of(result, *key)
             assert min(values) <= f <= max(values), (key, f, values)
 
 
@@ -126,7 +109,7 @@ def test_flap_2_and_edge_2_known_discrepancy(parked):
     for result in parked:
         for i, key in ((2, MODES[2]), (3, MODES[3])):
             values = _published(i)
-            f = _freq(result, *key)
+            f = freq_of(result, *key)
             assert min(values) <= f <= max(values) * 1.0025, (key, f, values)
 
 
@@ -152,4 +135,4 @@ def test_mbs_and_fe_agree(rotor, parked):
                       fe_modes(rotor, RATED_HZ, n_elements=48, n_modes=8))]
     for a, b in pairs:
         for lab, f in zip(a.labels, a.frequencies_hz, strict=True):
-            assert _freq(b, lab.family, lab.order) == pytest.approx(f, rel=2e-3, abs=0), lab
+            assert freq_of(b, lab.family, lab.order) == pytest.approx(f, rel=2e-3, abs=0), lab
