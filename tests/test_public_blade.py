@@ -15,6 +15,10 @@ publish for the same table:
 - **pyBModes** (a finite-element port of NREL's BModes): SMI-Lab-Inha/pyBModes,
   ``src/pybmodes/_examples/sample_inputs/reference_turbines/01_nrel5mw_land/README.md``
   (commit 6e4fa83aee402232ef6bc8f27414f08890d06590), the same table at 12.1 rpm.
+  Its deck has 20 uniform elements; pyBModes itself converges to edge 1 = 1.1194 Hz
+  (not 1.1083) on it, and agrees with rotorsim's FE under BModes' assumptions to
+  2e-5 (``tests/test_public_blade_pybmodes.py``). The published value is used as
+  published.
 - **ElastoDyn** (OpenFAST's assumed-mode blade, routine Coeff, with the blade
   file's polynomial mode shapes), as re-implemented and regression-tested by
   ebranlard/welib ``welib/fast/tests/test_elastodyn.py::test_ED_10_bld_NoBldAdj``

@@ -1,0 +1,250 @@
+"""Run pyBModes on the section tables of the built-in public blades.
+
+pyBModes (SMI-Lab-Inha/pyBModes, Apache-2.0) is a Python port of NREL's BModes, a
+rotating-beam finite-element code written independently of rotorsim. This script
+writes a BModes deck for each table and speed, runs pyBModes on it at two mesh
+refinements, and records the frequencies in ``frequencies.json`` (next to this file).
+``tests/test_public_blade_pybmodes.py`` compares rotorsim's FE and chain with them.
+
+It reads the case files with ``tomllib`` and imports nothing from rotorsim, so the
+decks depend only on the published tables as the cases carry them.
+
+Run (pyBModes is not a dependency of rotorsim)::
+
+    python -m venv /tmp/pyb && /tmp/pyb/bin/pip install numpy scipy
+    /tmp/pyb/bin/pip install --no-deps "git+https://github.com/SMI-Lab-Inha/pyBModes@977b3d84ffe88bf3775c539094a97d40b80b5dcf"
+    /tmp/pyb/bin/python tests/data/pybmodes/make_reference.py
+
+Modelling choices of the decks (see README.md here):
+
+- element boundaries at every table station, each station interval cut into
+  ``k`` equal elements (k = 4 and 8). BModes evaluates the properties at each
+  element's midpoint, so with boundaries at the stations the refinement
+  converges smoothly (second order) to the linearly interpolated table, the
+  rotorsim reading; ``frequencies.json`` holds both levels and their Richardson
+  extrapolation f_8 + (f_8 - f_4) / 3;
+- no precone, no pitch, no tip mass, no offsets (the cases have none);
+- ``tw_iner`` = ``str_tw`` = the case's ``twist_deg``;
+- every deck has the full BModes dof set (axial, torsion, flap, lag) with the
+  table's own G J, also for a case that leaves torsion out: without offsets,
+  torsion does not couple with bending, and making it rigid (G J x 10^6 was
+  tried) ill-conditions pyBModes' eigenproblem (repeat runs then differed by
+  3e-5);
+- BModes has no bending rotary inertia: ``flp_iner`` and ``edge_iner`` enter
+  only the torsional inertia (their sum) and the propeller moment.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+import tomllib
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[2]
+CASES = {
+    "nrel5mw-blade": (0.0, 12.1),
+    "iea15mw-blade": (0.0, 7.56),
+}
+LEVELS = (4, 8)
+N_MODES = 12
+PYBMODES_COMMIT = "977b3d84ffe88bf3775c539094a97d40b80b5dcf"
+
+BMI = """\
+==========================   Main Input File   ==========================
+{title}
+
+--------- General parameters ----------------------------------------------------------------------
+false     Echo        Echo input file contents to *.echo file if true.
+1         beam_type   1: blade, 2: tower (-)
+{rpm!r}      rot_rpm:    rotor speed (rpm)
+1.0       rpm_mult:   rotor speed multiplicative factor (-)
+{radius!r}      radius:     blade tip radius along blade axis (m)
+{hub!r}       hub_rad:    hub radius along blade axis (m)
+0.0       precone:    built-in precone angle (deg)
+0.        bl_thp:     blade pitch setting (deg)
+1         hub_conn:   1=cantilever 2=free-free 3=ax+tor 4=pinned-free
+20        modepr:     number of modes to be printed (-)
+t         TabDelim    (true: tab-delimited output tables)
+f         mid_node_tw  (false: no mid-node twist outputs)
+
+--------- Blade-tip or tower-top mass properties --------------------------------------------------
+0.        tip_mass    blade-tip mass (kg)
+0.        cm_loc      tip-mass c.m. transverse offset (m)
+0.        cm_axial    tip-mass c.m. axial offset (m)
+0.        ixx_tip     tip-mass lag inertia, tip x-axis (kg-m^2)
+0.        iyy_tip     tip-mass flap inertia, tip y-axis (kg-m^2)
+0.        izz_tip     tip-mass torsion inertia, tip z-axis (kg-m^2)
+0.        ixy_tip     cross product of inertia about x and y axes (kg-m^2)
+0.        izx_tip     cross product about z and x axes (kg-m^2)
+0.        iyz_tip     cross product of inertia about y and z axes (kg-m^2)
+
+--------- Distributed-property identifiers --------------------------------------------------------
+1         id_mat:     material_type [1: isotropic]
+'{sec_file}' sec_props_file   name of beam section properties file (-)
+
+Property scaling factors..............................
+1.0       sec_mass_mult:   mass density multiplier (-)
+1.0       flp_iner_mult:   flap / fore-aft inertia multiplier (-)
+1.0       lag_iner_mult:   lag / side-side inertia multiplier (-)
+1.0       flp_stff_mult:   flap / fore-aft bending stiffness multiplier (-)
+1.0       edge_stff_mult:  edge / side-side bending stiffness multiplier (-)
+1.0       tor_stff_mult:   torsion stiffness multiplier (-)
+1.0       axial_stff_mult: axial stiffness multiplier (-)
+1.0       cg_offst_mult:   cg offset multiplier (-)
+1.0       sc_offst_mult:   shear center multiplier (-)
+1.0       tc_offst_mult:   tension center multiplier (-)
+
+--------- Finite element discretization --------------------------------------------------
+{nselt}        nselt:     number of beam elements (-)
+Distance of element boundary nodes from blade root (norm. by blade length), el_loc()
+{el_loc}
+
+END of Main Input File Data *****************************************************************
+"""
+
+
+def read_case(name: str) -> dict:
+    """The ``[blade]`` table of a built-in case, read as TOML."""
+    with open(ROOT / "rotorsim" / "cases" / f"{name}.toml", "rb") as f:
+        return tomllib.load(f)["blade"]
+
+
+def sec_props(name: str, blade: dict) -> str:
+    """BModes section-properties file of the case's table."""
+    s = blade["sections"]
+    st = s["station"]
+    twist = s.get("twist_deg", [0.0] * len(st))
+    rows = []
+    for i, x in enumerate(st):
+        rows.append(" ".join(f"{v!r}" for v in (
+            float(x), float(twist[i]), float(twist[i]), float(s["mass_per_length"][i]),
+            float(s["rot_inertia_flap"][i]), float(s["rot_inertia_lag"][i]),
+            float(s["ei_flap"][i]), float(s["ei_lag"][i]), float(s["gj"][i]),
+            float(s["ea"][i]), 0.0, 0.0, 0.0)))
+    return (f"{name}: section properties of rotorsim/cases/{name}.toml\n"
+            f"{len(st)}   n_secs:     number of stations at which properties are specified (-)\n\n"
+            "sec_loc str_tw tw_iner mass_den flp_iner edge_iner flp_stff edge_stff "
+            "tor_stff axial_stff cg_offst sc_offst tc_offst\n"
+            "(-) (deg) (deg) (kg/m) (kg-m) (kg-m) (Nm^2) (Nm^2) (Nm^2) (N) (m) (m) (m)\n"
+            + "\n".join(rows) + "\n")
+
+
+def element_boundaries(stations: list[float], k: int) -> np.ndarray:
+    """Every station interval cut into k equal elements."""
+    st = np.asarray(stations, dtype=float)
+    return np.unique(np.concatenate(
+        [np.linspace(a, b, k + 1) for a, b in zip(st[:-1], st[1:], strict=True)]))
+
+
+def bmi(name: str, blade: dict, rpm: float, k: int) -> str:
+    """BModes main input file of the case at ``rpm`` with refinement ``k``."""
+    el = element_boundaries(blade["sections"]["station"], k)
+    return BMI.format(
+        title=f"{name} at {rpm} rpm, {len(el) - 1} elements (written by make_reference.py)",
+        rpm=float(rpm), radius=float(blade["root_offset"] + blade["length"]),
+        hub=float(blade["root_offset"]), sec_file=f"{name}_sec_props.dat",
+        nselt=len(el) - 1,
+        el_loc=" ".join(repr(float(x)) for x in el))
+
+
+def published_deck_convergence(n_elements: tuple[int, ...] = (20, 40, 80, 160, 320)) -> dict:
+    """pyBModes' own NREL 5-MW blade deck (12.1 rpm) on uniform meshes of n elements.
+
+    The deck as distributed has 20 uniform elements; only ``nselt`` and
+    ``el_loc`` are changed here.
+    """
+    import re
+
+    import pybmodes
+    from pybmodes.models import RotatingBlade
+
+    src = (Path(pybmodes.__file__).parent / "_examples" / "sample_inputs"
+           / "reference_turbines" / "01_nrel5mw_land")
+    text = (src / "01_nrel5mw_land_blade.bmi").read_text()
+    out = {}
+    for n in n_elements:
+        locs = " ".join(repr(i / n) for i in range(n + 1))
+        t = re.sub(r"^20(\s+nselt)", rf"{n}\1", text, flags=re.M)
+        t = re.sub(r"^0\.0000 0\.0500 .*$", locs, t, flags=re.M)
+        path = src / f"_rotorsim_n{n}.bmi"
+        path.write_text(t)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                res = RotatingBlade(str(path)).run(n_modes=6)
+        finally:
+            path.unlink()
+        out[str(n)] = [round(float(f), 9) for f in res.frequencies[:6]]
+    return out
+
+
+def main() -> None:
+    import scipy.sparse.linalg
+    from pybmodes.models import RotatingBlade
+
+    # pyBModes solves these meshes (over 500 dofs) with ARPACK shift-invert
+    # (scipy eigsh, random start vector): repeat runs differed by up to 1.5e-5
+    # (IEA blade, 296 elements, 7.56 rpm). A fixed start vector makes the run
+    # reproducible; the scatter is the precision of these numbers. (Its dense
+    # path, forced for comparison, returned wrong frequencies on these meshes.)
+    eigsh = scipy.sparse.linalg.eigsh
+
+    def eigsh_fixed_start(a, *args, **kwargs):  # noqa: ANN001, ANN002, ANN003, ANN202
+        kwargs.setdefault("v0", np.ones(a.shape[0]))
+        return eigsh(a, *args, **kwargs)
+
+    scipy.sparse.linalg.eigsh = eigsh_fixed_start
+
+    decks = HERE / "decks"
+    decks.mkdir(exist_ok=True)
+    out: dict = {
+        "source": "pyBModes (github.com/SMI-Lab-Inha/pyBModes), RotatingBlade.run, "
+                  "decks written by tests/data/pybmodes/make_reference.py",
+        "pybmodes_commit": PYBMODES_COMMIT,
+        "levels": list(LEVELS),
+        "cases": {},
+    }
+    for name, speeds in CASES.items():
+        blade = read_case(name)
+        (decks / f"{name}_sec_props.dat").write_text(sec_props(name, blade))
+        per_speed = {}
+        for rpm in speeds:
+            runs = {}
+            for k in LEVELS:
+                path = decks / f"{name}_{rpm:g}rpm_k{k}.bmi"
+                path.write_text(bmi(name, blade, rpm, k))
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    res = RotatingBlade(str(path)).run(n_modes=N_MODES)
+                runs[k] = np.asarray(res.frequencies[:N_MODES], dtype=float)
+            lo, hi = runs[LEVELS[0]], runs[LEVELS[1]]
+            per_speed[f"{rpm:g}"] = {
+                "rpm": rpm,
+                "n_elements": {str(k): len(element_boundaries(
+                    blade["sections"]["station"], k)) - 1 for k in LEVELS},
+                **{f"k{k}": [round(float(f), 9) for f in runs[k]] for k in LEVELS},
+                "extrapolated": [round(float(f), 9) for f in hi + (hi - lo) / 3.0],
+            }
+        out["cases"][name] = per_speed
+    out["nrel5mw_published_deck_uniform_mesh"] = {
+        "deck": "pybmodes/_examples/sample_inputs/reference_turbines/01_nrel5mw_land/"
+                "01_nrel5mw_land_blade.bmi (12.1 rpm, 20 uniform elements as distributed)",
+        "frequencies_by_n_elements": published_deck_convergence(),
+    }
+    (HERE / "frequencies.json").write_text(json.dumps(out, indent=1) + "\n")
+    try:
+        rev = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                             capture_output=True, text=True, check=False).stdout.strip()
+    except OSError:
+        rev = "?"
+    print(f"wrote {HERE / 'frequencies.json'} from the cases at rotorsim {rev}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

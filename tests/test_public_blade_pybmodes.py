@@ -1,0 +1,167 @@
+"""The public blades' tables solved by a second code: pyBModes (a port of NREL's BModes).
+
+``tests/data/pybmodes/frequencies.json`` holds pyBModes' frequencies for the section
+tables of the built-in cases ``nrel5mw-blade`` (parked and 12.1 rpm) and
+``iea15mw-blade`` (parked and 7.56 rpm), computed by
+``tests/data/pybmodes/make_reference.py`` with pyBModes at commit 977b3d8 on decks
+written from the case files (read as TOML; the script imports nothing from rotorsim).
+The values used are Richardson extrapolations of two meshes (each station interval
+cut into 4 and 8 elements; they differ by at most 4e-4 relative). pyBModes' ARPACK
+solve makes them precise to about 1.5e-5 (``tests/data/pybmodes/README.md``).
+
+BModes' beam has no bending rotary inertia (the section inertias enter torsion only)
+and solves K x = omega^2 M x without a gyroscopic matrix, so the Coriolis coupling of
+lag with elongation is absent. rotorsim's FE reproduces both assumptions with
+``rotary_inertia=False`` and the axial dof left out; the bending frequencies then agree
+with pyBModes to 2e-5 (measured at 96 elements: at most 2.0e-5, IEA blade at
+7.56 rpm; 1.5e-6 for the NREL blade), parked and rotating, on both blades. The test
+asserts 5e-5. With the axial
+dof (the cases' own model) the NREL blade's lag 1 at 12.1 rpm drops by 3.6e-4: that
+is the Coriolis coupling, which pyBModes does not have.
+
+This checks rotorsim's solution of the tables, not the tables: both codes read the
+same converted numbers (``docs/public-blade.md``).
+
+Torsion is the exception: pyBModes' torsion 1 of the NREL table is 6.4e-4 above
+rotorsim's FE. ``_torsion_only`` (below, a 600-element linear torsion FE written for
+this test) agrees with rotorsim; the cause of pyBModes' difference was not found, and
+torsion is compared with it and not with pyBModes.
+
+The chain (48 bodies, the case's resolution; section rotary inertia replaced by
+1e-3 kg m, the axial dof left out) is within 0.2 % of pyBModes for the first eight
+bending modes (measured: 0.14 % at most, IEA flap 4).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+from rotorsim.analysis import mbs_modes
+from rotorsim.build import build_model
+from rotorsim.cases import load_case
+from rotorsim.reference.beam_fe import dominant_kinds, fe_modes
+from rotorsim.spec import RotorSpec
+from tests.data.pybmodes import make_reference
+
+DATA = Path(__file__).parent / "data" / "pybmodes"
+REF = json.loads((DATA / "frequencies.json").read_text())
+RUNS = [(case, key) for case, speeds in REF["cases"].items() for key in speeds]
+#: FE (BModes' assumptions, 96 elements) against pyBModes, bending modes.
+FE_RTOL = 5e-5
+#: Chain of 48 bodies against pyBModes, first eight bending modes.
+CHAIN_RTOL = 2e-3
+
+
+def _bmodes_model(rotor: RotorSpec) -> RotorSpec:
+    """The case without its axial dof (BModes has no Coriolis coupling)."""
+    return rotor.with_dofs(tuple(d for d in rotor.blade.dofs if d != "axial"))
+
+
+def _pybmodes(case: str, key: str) -> np.ndarray:
+    return np.asarray(REF["cases"][case][key]["extrapolated"])
+
+
+def _pybmodes_bending(case: str, key: str) -> np.ndarray:
+    """pyBModes' flap and lag frequencies, in order.
+
+    pyBModes lists frequencies without names; they are named by the order of the
+    FE's modes with pyBModes' dofs (axial, torsion, flap and lag, whatever the
+    case's), whose frequencies agree with pyBModes' to 2e-3 (torsion 3 of the NREL
+    blade at 48 elements) or better.
+    """
+    ref = _pybmodes(case, key)
+    rpm = REF["cases"][case][key]["rpm"]
+    fe = fe_modes(load_case(case).with_dofs(("axial", "torsion", "flap", "lag")),
+                  rpm / 60.0, n_elements=48, n_modes=ref.size, rotary_inertia=False,
+                  axial_force="exact")
+    np.testing.assert_allclose(fe.frequencies_hz, ref, rtol=2e-3, atol=0.0)
+    return np.array([f for f, kind in zip(ref, dominant_kinds(fe), strict=True)
+                     if kind in ("flap", "lag")])
+
+
+def test_decks_are_made_from_the_committed_cases() -> None:
+    """The decks pyBModes solved are the ones the committed cases give today."""
+    for case, speeds in make_reference.CASES.items():
+        blade = make_reference.read_case(case)
+        deck = (DATA / "decks" / f"{case}_sec_props.dat").read_text()
+        assert deck == make_reference.sec_props(case, blade), case
+        for rpm in speeds:
+            for k in make_reference.LEVELS:
+                bmi = (DATA / "decks" / f"{case}_{rpm:g}rpm_k{k}.bmi").read_text()
+                assert bmi == make_reference.bmi(case, blade, rpm, k), (case, rpm, k)
+
+
+@pytest.mark.parametrize(("case", "key"), RUNS)
+def test_fe_bending_matches_pybmodes(case: str, key: str) -> None:
+    """rotorsim's FE with BModes' assumptions reproduces pyBModes' bending modes."""
+    rpm = REF["cases"][case][key]["rpm"]
+    ref = _pybmodes_bending(case, key)
+    modes = fe_modes(_bmodes_model(load_case(case)), rpm / 60.0, n_elements=96,
+                     n_modes=ref.size + 2, rotary_inertia=False, axial_force="exact")
+    f = np.array([f for f, kind in zip(modes.frequencies_hz, dominant_kinds(modes),
+                                       strict=True) if kind in ("flap", "lag")])
+    assert ref.size >= 8, ref
+    np.testing.assert_allclose(f[:ref.size], ref, rtol=FE_RTOL, atol=0.0)
+
+
+@pytest.mark.parametrize(("case", "key"), RUNS)
+def test_chain_bending_matches_pybmodes(case: str, key: str) -> None:
+    """The case's 48-body chain, rotary inertia made negligible, against pyBModes."""
+    rpm = REF["cases"][case][key]["rpm"]
+    rotor = _bmodes_model(load_case(case))
+    s = rotor.blade.sections
+    tiny = tuple(1e-3 for _ in s.station)
+    rotor = dataclasses.replace(rotor, blade=dataclasses.replace(
+        rotor.blade, sections=dataclasses.replace(s, rot_inertia_flap=tiny,
+                                                  rot_inertia_lag=tiny)))
+    res = mbs_modes(build_model(rotor), rpm / 60.0, n_modes=12)
+    kinds = [lab.family if lab is not None else None for lab in res.labels]
+    chain = [f for f, kind in zip(res.frequencies_hz, kinds, strict=True)
+             if kind in ("flap", "lag")][:8]
+    np.testing.assert_allclose(chain, _pybmodes_bending(case, key)[:8], rtol=CHAIN_RTOL,
+                               atol=0.0)
+
+
+def _torsion_only(case: str, n: int = 600) -> float:
+    """Torsion 1 [Hz] of the case's table: linear elements, G J and the polar inertia
+    rot_inertia_flap + rot_inertia_lag interpolated linearly, 2-point Gauss."""
+    blade = make_reference.read_case(case)
+    s = blade["sections"]
+    st = np.asarray(s["station"], dtype=float)
+    gj = np.asarray(s["gj"], dtype=float)
+    ip = np.asarray(s["rot_inertia_flap"], dtype=float) + np.asarray(s["rot_inertia_lag"],
+                                                                      dtype=float)
+    length = float(blade["length"])
+    x = np.linspace(0.0, 1.0, n + 1)
+    h = length / n
+    g = np.array([-1.0, 1.0]) / np.sqrt(3.0)
+    shape = np.stack([(1.0 - g) / 2.0, (1.0 + g) / 2.0])       # (node, gauss point)
+    k = np.zeros((n + 1, n + 1))
+    m = np.zeros((n + 1, n + 1))
+    for e in range(n):
+        xg = 0.5 * (x[e] + x[e + 1]) + g * 0.5 / n
+        k[e:e + 2, e:e + 2] += np.interp(xg, st, gj).mean() / h * np.array([[1.0, -1.0],
+                                                                            [-1.0, 1.0]])
+        m[e:e + 2, e:e + 2] += h * 0.5 * (shape * np.interp(xg, st, ip)) @ shape.T
+    w2 = scipy.linalg.eigh(k[1:, 1:], m[1:, 1:], eigvals_only=True, subset_by_index=[0, 0])
+    return float(np.sqrt(w2[0]) / (2.0 * np.pi))
+
+
+def test_torsion_matches_a_torsion_only_fe_not_pybmodes() -> None:
+    """NREL torsion 1, parked: rotorsim's FE against the plain torsion FE above.
+
+    pyBModes gives 6.4e-4 more (recorded, not asserted against)."""
+    fe = fe_modes(load_case("nrel5mw-blade"), 0.0, n_elements=192, n_modes=8,
+                  rotary_inertia=False)
+    torsion = [f for f, kind in zip(fe.frequencies_hz, dominant_kinds(fe), strict=True)
+               if kind == "torsion"][0]
+    check = _torsion_only("nrel5mw-blade")
+    assert torsion == pytest.approx(check, rel=1e-4, abs=0.0)
+    pyb = _pybmodes("nrel5mw-blade", "0")[5]
+    assert pyb / check - 1.0 == pytest.approx(6.4e-4, abs=0.3e-4)
