@@ -22,10 +22,11 @@ is the Coriolis coupling, which pyBModes does not have.
 This checks rotorsim's solution of the tables, not the tables: both codes read the
 same converted numbers (``docs/public-blade.md``).
 
-Torsion is the exception: pyBModes' torsion 1 of the NREL table is 6.4e-4 above
-rotorsim's FE. ``_torsion_only`` (below, a 600-element linear torsion FE written for
-this test) agrees with rotorsim; the cause of pyBModes' difference was not found, and
-torsion is compared with it and not with pyBModes.
+Torsion differs for another reason: pyBModes interpolates the ratio polar inertia /
+mass between the stations, not the inertia, so its torsion is 6.4e-4 (NREL) and
+1.4e-3 (IEA) above rotorsim's. ``_torsion_only`` (below, a 600-element linear torsion
+FE written for this test) gives rotorsim's torsion with the inertia interpolated and
+pyBModes' with the ratio interpolated.
 
 The chain (48 bodies, the case's resolution; section rotary inertia replaced by
 1e-3 kg m, the axial dof left out) is within 0.2 % of pyBModes for the first eight
@@ -128,13 +129,20 @@ def test_chain_bending_matches_pybmodes(case: str, key: str) -> None:
                                atol=0.0)
 
 
-def _torsion_only(case: str, n: int = 600) -> float:
-    """Torsion 1 [Hz] of the case's table: linear elements, G J and the polar inertia
-    rot_inertia_flap + rot_inertia_lag interpolated linearly, 2-point Gauss."""
+def _torsion_only(case: str, n: int = 600, *, ratio: bool = False) -> np.ndarray:
+    """Torsion 1 and 2 [Hz] of the case's table, parked: linear elements, 2-point Gauss.
+
+    G J is linear between the stations, and so is the polar inertia
+    rot_inertia_flap + rot_inertia_lag (rotorsim's reading of the table), or,
+    with ``ratio``, the product of the linearly interpolated mass per length and
+    the linearly interpolated ratio polar inertia / mass (pyBModes' reading: it
+    interpolates the squared radii of gyration, ``sq_km1`` and ``sq_km2``).
+    """
     blade = make_reference.read_case(case)
     s = blade["sections"]
     st = np.asarray(s["station"], dtype=float)
     gj = np.asarray(s["gj"], dtype=float)
+    mu = np.asarray(s["mass_per_length"], dtype=float)
     ip = np.asarray(s["rot_inertia_flap"], dtype=float) + np.asarray(s["rot_inertia_lag"],
                                                                       dtype=float)
     length = float(blade["length"])
@@ -146,22 +154,30 @@ def _torsion_only(case: str, n: int = 600) -> float:
     m = np.zeros((n + 1, n + 1))
     for e in range(n):
         xg = 0.5 * (x[e] + x[e + 1]) + g * 0.5 / n
+        inertia = (np.interp(xg, st, mu) * np.interp(xg, st, ip / mu) if ratio
+                   else np.interp(xg, st, ip))
         k[e:e + 2, e:e + 2] += np.interp(xg, st, gj).mean() / h * np.array([[1.0, -1.0],
                                                                             [-1.0, 1.0]])
-        m[e:e + 2, e:e + 2] += h * 0.5 * (shape * np.interp(xg, st, ip)) @ shape.T
-    w2 = scipy.linalg.eigh(k[1:, 1:], m[1:, 1:], eigvals_only=True, subset_by_index=[0, 0])
-    return float(np.sqrt(w2[0]) / (2.0 * np.pi))
+        m[e:e + 2, e:e + 2] += h * 0.5 * (shape * inertia) @ shape.T
+    w2 = scipy.linalg.eigh(k[1:, 1:], m[1:, 1:], eigvals_only=True, subset_by_index=[0, 1])
+    return np.sqrt(w2) / (2.0 * np.pi)
 
 
-def test_torsion_matches_a_torsion_only_fe_not_pybmodes() -> None:
-    """NREL torsion 1, parked: rotorsim's FE against the plain torsion FE above.
+@pytest.mark.parametrize("case", list(make_reference.CASES))
+def test_torsion_is_the_tables_torsion_and_pybmodes_reads_the_inertia_otherwise(
+        case: str) -> None:
+    """Torsion 1 and 2, parked (torsion on for both cases).
 
-    pyBModes gives 6.4e-4 more (recorded, not asserted against)."""
-    fe = fe_modes(load_case("nrel5mw-blade"), 0.0, n_elements=192, n_modes=8,
-                  rotary_inertia=False)
-    torsion = [f for f, kind in zip(fe.frequencies_hz, dominant_kinds(fe), strict=True)
-               if kind == "torsion"][0]
-    check = _torsion_only("nrel5mw-blade")
-    assert torsion == pytest.approx(check, rel=1e-4, abs=0.0)
-    pyb = _pybmodes("nrel5mw-blade", "0")[5]
-    assert pyb / check - 1.0 == pytest.approx(6.4e-4, abs=0.3e-4)
+    rotorsim's FE equals the plain torsion FE of the table (linear polar
+    inertia). pyBModes differs (+6.4e-4 NREL, +1.4e-3 IEA) because it
+    interpolates polar inertia / mass instead: the plain FE with that reading
+    gives pyBModes' values."""
+    rotor = load_case(case).with_dofs(("axial", "torsion", "flap", "lag"))
+    fe = fe_modes(rotor, 0.0, n_elements=192, n_modes=12, rotary_inertia=False)
+    torsion = np.array([f for f, kind in zip(fe.frequencies_hz, dominant_kinds(fe),
+                                             strict=True) if kind == "torsion"][:2])
+    np.testing.assert_allclose(torsion, _torsion_only(case), rtol=1e-4, atol=0.0)
+    ref = _pybmodes(case, "0")
+    pyb = np.array([ref[i] for i in np.argsort(np.abs(ref[:, None] - torsion[None, :]),
+                                               axis=0)[0]])
+    np.testing.assert_allclose(pyb, _torsion_only(case, ratio=True), rtol=2e-5, atol=0.0)
