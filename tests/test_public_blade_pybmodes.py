@@ -1,36 +1,44 @@
-"""The public blades' tables solved by a second code: pyBModes (a port of NREL's BModes).
+"""Section tables solved by a second code: pyBModes (a port of NREL's BModes).
 
 ``tests/data/pybmodes/frequencies.json`` holds pyBModes' frequencies for the section
 tables of the built-in cases ``nrel5mw-blade`` (parked and 12.1 rpm) and
-``iea15mw-blade`` (parked and 7.56 rpm), computed by
-``tests/data/pybmodes/make_reference.py`` with pyBModes at commit 977b3d8 on decks
-written from the case files (read as TOML; the script imports nothing from rotorsim).
-The values used are Richardson extrapolations of two meshes (each station interval
-cut into 4 and 8 elements; they differ by at most 4e-4 relative). pyBModes' ARPACK
-solve makes them precise to about 1.5e-5 (``tests/data/pybmodes/README.md``).
+``iea15mw-blade`` (parked and 7.56 rpm) and of the issue's fixture
+``tests/cases/tapered-blade.toml`` (parked; and without its tip mass parked, at 4 and
+at 8 Hz), computed by ``tests/data/pybmodes/make_reference.py`` with pyBModes at
+commit 977b3d8 on decks written from the case files (read as TOML; the script imports
+nothing from rotorsim). The values used are Richardson extrapolations of two meshes
+(element boundaries at the stations, 128 to 512 elements; the two differ by at most
+4e-4 relative). pyBModes' ARPACK solve makes them precise to about 1.5e-5
+(``tests/data/pybmodes/README.md``).
 
 BModes' beam has no bending rotary inertia (the section inertias enter torsion only)
 and solves K x = omega^2 M x without a gyroscopic matrix, so the Coriolis coupling of
 lag with elongation is absent. rotorsim's FE reproduces both assumptions with
 ``rotary_inertia=False`` and the axial dof left out; the bending frequencies then agree
 with pyBModes to 2e-5 (measured at 96 elements: at most 2.0e-5, IEA blade at
-7.56 rpm; 1.5e-6 for the NREL blade), parked and rotating, on both blades. The test
-asserts 5e-5. With the axial
-dof (the cases' own model) the NREL blade's lag 1 at 12.1 rpm drops by 3.6e-4: that
-is the Coriolis coupling, which pyBModes does not have.
+7.56 rpm; 1.6e-6 or less for the NREL and tapered blades), parked and rotating. The
+test asserts 5e-5. With the axial dof (the cases' own model) the NREL blade's lag 1
+at 12.1 rpm drops by 3.6e-4: that is the Coriolis coupling, which pyBModes does not
+have.
+
+pyBModes leaves a tip mass out of the centrifugal tension (its tension sums the
+distributed mass only, ``cfe`` in its ``fem/assembly.py``): on the tapered blade at
+4 Hz its flap 1 is 3 % below rotorsim's with the 3 kg tip mass, and equal to 1e-6
+without it. So the tip mass is compared parked only, and the rotating tapered blade
+without it.
 
 This checks rotorsim's solution of the tables, not the tables: both codes read the
-same converted numbers (``docs/public-blade.md``).
+same numbers (``docs/public-blade.md``).
 
 Torsion differs for another reason: pyBModes interpolates the ratio polar inertia /
-mass between the stations, not the inertia, so its torsion is 6.4e-4 (NREL) and
-1.4e-3 (IEA) above rotorsim's. ``_torsion_only`` (below, a 600-element linear torsion
-FE written for this test) gives rotorsim's torsion with the inertia interpolated and
-pyBModes' with the ratio interpolated.
+mass between the stations, not the inertia, so its torsion is 6.4e-4 (NREL), 1.4e-3
+(IEA) and 1.2 % (tapered) above rotorsim's. ``_torsion_only`` (below, a 600-element
+linear torsion FE written for this test) gives rotorsim's torsion with the inertia
+interpolated and pyBModes' with the ratio interpolated.
 
-The chain (48 bodies, the case's resolution; section rotary inertia replaced by
+The chain (the case's bodies: 48, 48 and 64; section rotary inertia replaced by
 1e-3 kg m, the axial dof left out) is within 0.2 % of pyBModes for the first eight
-bending modes (measured: 0.14 % at most, IEA flap 4).
+bending modes (measured: 0.18 % at most, tapered blade at 8 Hz).
 """
 
 from __future__ import annotations
@@ -59,6 +67,15 @@ FE_RTOL = 5e-5
 CHAIN_RTOL = 2e-3
 
 
+def _load(case: str) -> RotorSpec:
+    """The case of ``make_reference.CASES`` (a built-in case or a test fixture)."""
+    rotor = load_case(str(make_reference.ROOT / make_reference.CASES[case][0]))
+    if case in make_reference.NO_POINT_MASSES:
+        rotor = dataclasses.replace(rotor, blade=dataclasses.replace(rotor.blade,
+                                                                     point_masses=()))
+    return rotor
+
+
 def _bmodes_model(rotor: RotorSpec) -> RotorSpec:
     """The case without its axial dof (BModes has no Coriolis coupling)."""
     return rotor.with_dofs(tuple(d for d in rotor.blade.dofs if d != "axial"))
@@ -68,32 +85,39 @@ def _pybmodes(case: str, key: str) -> np.ndarray:
     return np.asarray(REF["cases"][case][key]["extrapolated"])
 
 
-def _pybmodes_bending(case: str, key: str) -> np.ndarray:
-    """pyBModes' flap and lag frequencies, in order.
+def _fe_bending(case: str, key: str, n_elements: int = 96) -> np.ndarray:
+    """rotorsim's FE with BModes' assumptions: flap and lag frequencies [Hz], in order."""
+    rpm = REF["cases"][case][key]["rpm"]
+    modes = fe_modes(_bmodes_model(_load(case)), rpm / 60.0, n_elements=n_elements,
+                     n_modes=14, rotary_inertia=False, axial_force="exact")
+    return np.array([f for f, kind in zip(modes.frequencies_hz, dominant_kinds(modes),
+                                          strict=True) if kind in ("flap", "lag")])
 
-    pyBModes lists frequencies without names; they are named by the order of the
-    FE's modes with pyBModes' dofs (axial, torsion, flap and lag, whatever the
-    case's), whose frequencies agree with pyBModes' to 2e-3 (torsion 3 of the NREL
-    blade at 48 elements) or better.
+
+def _matched(case: str, key: str, ours: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``ours`` within the range pyBModes lists, and pyBModes' frequency nearest to
+    each (each used once).
+
+    pyBModes lists frequencies without names, and its list also holds axial and
+    torsion modes (read differently, see the module docstring), so its bending
+    modes are found by frequency; the assertions' tolerances are far below the
+    spacing of the modes.
     """
     ref = _pybmodes(case, key)
-    rpm = REF["cases"][case][key]["rpm"]
-    fe = fe_modes(load_case(case).with_dofs(("axial", "torsion", "flap", "lag")),
-                  rpm / 60.0, n_elements=48, n_modes=ref.size, rotary_inertia=False,
-                  axial_force="exact")
-    np.testing.assert_allclose(fe.frequencies_hz, ref, rtol=2e-3, atol=0.0)
-    return np.array([f for f, kind in zip(ref, dominant_kinds(fe), strict=True)
-                     if kind in ("flap", "lag")])
+    ours = ours[ours < 0.99 * ref.max()]
+    idx = np.abs(ref[None, :] - ours[:, None]).argmin(axis=1)
+    assert len(set(idx.tolist())) == idx.size, (ours, ref)
+    return ours, ref[idx]
 
 
 def test_decks_are_made_from_the_committed_cases() -> None:
     """The decks pyBModes solved are the ones the committed cases give today."""
-    for case, speeds in make_reference.CASES.items():
+    for case, (_, speeds) in make_reference.CASES.items():
         blade = make_reference.read_case(case)
         deck = (DATA / "decks" / f"{case}_sec_props.dat").read_text()
         assert deck == make_reference.sec_props(case, blade), case
         for rpm in speeds:
-            for k in make_reference.LEVELS:
+            for k in make_reference.levels(blade["sections"]["station"]):
                 bmi = (DATA / "decks" / f"{case}_{rpm:g}rpm_k{k}.bmi").read_text()
                 assert bmi == make_reference.bmi(case, blade, rpm, k), (case, rpm, k)
 
@@ -101,32 +125,26 @@ def test_decks_are_made_from_the_committed_cases() -> None:
 @pytest.mark.parametrize(("case", "key"), RUNS)
 def test_fe_bending_matches_pybmodes(case: str, key: str) -> None:
     """rotorsim's FE with BModes' assumptions reproduces pyBModes' bending modes."""
-    rpm = REF["cases"][case][key]["rpm"]
-    ref = _pybmodes_bending(case, key)
-    modes = fe_modes(_bmodes_model(load_case(case)), rpm / 60.0, n_elements=96,
-                     n_modes=ref.size + 2, rotary_inertia=False, axial_force="exact")
-    f = np.array([f for f, kind in zip(modes.frequencies_hz, dominant_kinds(modes),
-                                       strict=True) if kind in ("flap", "lag")])
-    assert ref.size >= 8, ref
-    np.testing.assert_allclose(f[:ref.size], ref, rtol=FE_RTOL, atol=0.0)
+    ours, ref = _matched(case, key, _fe_bending(case, key))
+    assert ours.size >= 8, ours
+    np.testing.assert_allclose(ours, ref, rtol=FE_RTOL, atol=0.0)
 
 
 @pytest.mark.parametrize(("case", "key"), RUNS)
 def test_chain_bending_matches_pybmodes(case: str, key: str) -> None:
-    """The case's 48-body chain, rotary inertia made negligible, against pyBModes."""
+    """The case's chain, rotary inertia made negligible, against pyBModes."""
     rpm = REF["cases"][case][key]["rpm"]
-    rotor = _bmodes_model(load_case(case))
+    rotor = _bmodes_model(_load(case))
     s = rotor.blade.sections
     tiny = tuple(1e-3 for _ in s.station)
     rotor = dataclasses.replace(rotor, blade=dataclasses.replace(
         rotor.blade, sections=dataclasses.replace(s, rot_inertia_flap=tiny,
                                                   rot_inertia_lag=tiny)))
     res = mbs_modes(build_model(rotor), rpm / 60.0, n_modes=12)
-    kinds = [lab.family if lab is not None else None for lab in res.labels]
-    chain = [f for f, kind in zip(res.frequencies_hz, kinds, strict=True)
-             if kind in ("flap", "lag")][:8]
-    np.testing.assert_allclose(chain, _pybmodes_bending(case, key)[:8], rtol=CHAIN_RTOL,
-                               atol=0.0)
+    chain = np.array([f for f, lab in zip(res.frequencies_hz, res.labels, strict=True)
+                      if lab is not None and lab.family in ("flap", "lag")][:8])
+    _, ref = _matched(case, key, _fe_bending(case, key, n_elements=48)[:8])
+    np.testing.assert_allclose(chain, ref, rtol=CHAIN_RTOL, atol=0.0)
 
 
 def _torsion_only(case: str, n: int = 600, *, ratio: bool = False) -> np.ndarray:
@@ -172,12 +190,11 @@ def test_torsion_is_the_tables_torsion_and_pybmodes_reads_the_inertia_otherwise(
     inertia). pyBModes differs (+6.4e-4 NREL, +1.4e-3 IEA) because it
     interpolates polar inertia / mass instead: the plain FE with that reading
     gives pyBModes' values."""
-    rotor = load_case(case).with_dofs(("axial", "torsion", "flap", "lag"))
-    fe = fe_modes(rotor, 0.0, n_elements=192, n_modes=12, rotary_inertia=False)
+    rotor = _load(case).with_dofs(("axial", "torsion", "flap", "lag"))
+    fe = fe_modes(rotor, 0.0, n_elements=192, n_modes=20, rotary_inertia=False)
     torsion = np.array([f for f, kind in zip(fe.frequencies_hz, dominant_kinds(fe),
                                              strict=True) if kind == "torsion"][:2])
     np.testing.assert_allclose(torsion, _torsion_only(case), rtol=1e-4, atol=0.0)
-    ref = _pybmodes(case, "0")
-    pyb = np.array([ref[i] for i in np.argsort(np.abs(ref[:, None] - torsion[None, :]),
-                                               axis=0)[0]])
-    np.testing.assert_allclose(pyb, _torsion_only(case, ratio=True), rtol=2e-5, atol=0.0)
+    ratio, pyb = _matched(case, "0", _torsion_only(case, ratio=True))
+    assert ratio.size >= 1
+    np.testing.assert_allclose(pyb, ratio, rtol=2e-5, atol=0.0)

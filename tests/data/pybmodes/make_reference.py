@@ -18,12 +18,17 @@ Run (pyBModes is not a dependency of rotorsim)::
 Modelling choices of the decks (see README.md here):
 
 - element boundaries at every table station, each station interval cut into
-  ``k`` equal elements (k = 4 and 8). BModes evaluates the properties at each
-  element's midpoint, so with boundaries at the stations the refinement
-  converges smoothly (second order) to the linearly interpolated table, the
-  rotorsim reading; ``frequencies.json`` holds both levels and their Richardson
-  extrapolation f_8 + (f_8 - f_4) / 3;
-- no precone, no pitch, no tip mass, no offsets (the cases have none);
+  ``k`` and ``2 k`` equal elements (:func:`levels`: 128 elements or more).
+  BModes evaluates the properties at each element's midpoint, so with
+  boundaries at the stations the refinement converges smoothly (second order)
+  to the linearly interpolated table, the rotorsim reading;
+  ``frequencies.json`` holds both levels (``coarse``, ``fine``) and their
+  Richardson extrapolation f_fine + (f_fine - f_coarse) / 3;
+- no precone, no pitch, no offsets (the cases have none); a point mass at the
+  tip becomes BModes' tip mass (the only point mass BModes takes). pyBModes
+  leaves the tip mass out of the centrifugal tension, so a case with one is
+  run parked only (``tapered-blade``) and rotating without it
+  (``tapered-blade-no-tip-mass``);
 - ``tw_iner`` = ``str_tw`` = the case's ``twist_deg``;
 - every deck has the full BModes dof set (axial, torsion, flap, lag) with the
   table's own G J, also for a case that leaves torsion out: without offsets,
@@ -47,11 +52,20 @@ import tomllib
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
+#: Case name -> (case file relative to the repository, rotor speeds [rpm]).
 CASES = {
-    "nrel5mw-blade": (0.0, 12.1),
-    "iea15mw-blade": (0.0, 7.56),
+    "nrel5mw-blade": ("rotorsim/cases/nrel5mw-blade.toml", (0.0, 12.1)),
+    "iea15mw-blade": ("rotorsim/cases/iea15mw-blade.toml", (0.0, 7.56)),
+    # the issue's fixture (tip mass 3 kg), parked: pyBModes leaves the tip mass
+    # out of the centrifugal tension, so at speed it is compared without it
+    "tapered-blade": ("tests/cases/tapered-blade.toml", (0.0,)),
+    "tapered-blade-no-tip-mass": ("tests/cases/tapered-blade.toml", (0.0, 240.0, 480.0)),
 }
-LEVELS = (4, 8)
+#: Variants that drop the case's point masses.
+NO_POINT_MASSES = ("tapered-blade-no-tip-mass",)
+#: Each station interval is cut into k and 2 k elements, k = 4 x 2^j the smallest
+#: with at least MIN_ELEMENTS elements in all.
+MIN_ELEMENTS = 128
 N_MODES = 12
 PYBMODES_COMMIT = "977b3d84ffe88bf3775c539094a97d40b80b5dcf"
 
@@ -74,7 +88,7 @@ t         TabDelim    (true: tab-delimited output tables)
 f         mid_node_tw  (false: no mid-node twist outputs)
 
 --------- Blade-tip or tower-top mass properties --------------------------------------------------
-0.        tip_mass    blade-tip mass (kg)
+{tip_mass!r}        tip_mass    blade-tip mass (kg)
 0.        cm_loc      tip-mass c.m. transverse offset (m)
 0.        cm_axial    tip-mass c.m. axial offset (m)
 0.        ixx_tip     tip-mass lag inertia, tip x-axis (kg-m^2)
@@ -110,9 +124,21 @@ END of Main Input File Data ****************************************************
 
 
 def read_case(name: str) -> dict:
-    """The ``[blade]`` table of a built-in case, read as TOML."""
-    with open(ROOT / "rotorsim" / "cases" / f"{name}.toml", "rb") as f:
-        return tomllib.load(f)["blade"]
+    """The ``[blade]`` table of a case of :data:`CASES`, read as TOML."""
+    with open(ROOT / CASES[name][0], "rb") as f:
+        blade = tomllib.load(f)["blade"]
+    if name in NO_POINT_MASSES:
+        blade.pop("point_masses", None)
+    return blade
+
+
+def tip_mass(blade: dict) -> float:
+    """The blade's point mass at the tip [kg] (BModes takes a tip mass only)."""
+    masses = blade.get("point_masses", [])
+    for p in masses:
+        if p["station"] != 1.0 or any(k not in ("station", "mass") for k in p):
+            raise ValueError(f"BModes takes a tip mass without inertia only, got {p}")
+    return float(sum(p["mass"] for p in masses))
 
 
 def sec_props(name: str, blade: dict) -> str:
@@ -149,7 +175,7 @@ def bmi(name: str, blade: dict, rpm: float, k: int) -> str:
         title=f"{name} at {rpm} rpm, {len(el) - 1} elements (written by make_reference.py)",
         rpm=float(rpm), radius=float(blade["root_offset"] + blade["length"]),
         hub=float(blade["root_offset"]), sec_file=f"{name}_sec_props.dat",
-        nselt=len(el) - 1,
+        tip_mass=tip_mass(blade), nselt=len(el) - 1,
         el_loc=" ".join(repr(float(x)) for x in el))
 
 
@@ -184,6 +210,14 @@ def published_deck_convergence(n_elements: tuple[int, ...] = (20, 40, 80, 160, 3
     return out
 
 
+def levels(stations: list[float]) -> tuple[int, int]:
+    """The two refinements k, 2 k of a table with these stations."""
+    k = 4
+    while k * (len(stations) - 1) < MIN_ELEMENTS:
+        k *= 2
+    return k, 2 * k
+
+
 def main() -> None:
     import scipy.sparse.linalg
     from pybmodes.models import RotatingBlade
@@ -207,28 +241,30 @@ def main() -> None:
         "source": "pyBModes (github.com/SMI-Lab-Inha/pyBModes), RotatingBlade.run, "
                   "decks written by tests/data/pybmodes/make_reference.py",
         "pybmodes_commit": PYBMODES_COMMIT,
-        "levels": list(LEVELS),
         "cases": {},
     }
-    for name, speeds in CASES.items():
+    for name, (_, speeds) in CASES.items():
         blade = read_case(name)
         (decks / f"{name}_sec_props.dat").write_text(sec_props(name, blade))
         per_speed = {}
+        lv = levels(blade["sections"]["station"])
         for rpm in speeds:
             runs = {}
-            for k in LEVELS:
+            for k in lv:
                 path = decks / f"{name}_{rpm:g}rpm_k{k}.bmi"
                 path.write_text(bmi(name, blade, rpm, k))
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore")
                     res = RotatingBlade(str(path)).run(n_modes=N_MODES)
                 runs[k] = np.asarray(res.frequencies[:N_MODES], dtype=float)
-            lo, hi = runs[LEVELS[0]], runs[LEVELS[1]]
+            lo, hi = runs[lv[0]], runs[lv[1]]
             per_speed[f"{rpm:g}"] = {
                 "rpm": rpm,
+                "levels": list(lv),
                 "n_elements": {str(k): len(element_boundaries(
-                    blade["sections"]["station"], k)) - 1 for k in LEVELS},
-                **{f"k{k}": [round(float(f), 9) for f in runs[k]] for k in LEVELS},
+                    blade["sections"]["station"], k)) - 1 for k in lv},
+                "coarse": [round(float(f), 9) for f in lo],
+                "fine": [round(float(f), 9) for f in hi],
                 "extrapolated": [round(float(f), 9) for f in hi + (hi - lo) / 3.0],
             }
         out["cases"][name] = per_speed
