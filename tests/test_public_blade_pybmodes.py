@@ -63,7 +63,7 @@ REF = json.loads((DATA / "frequencies.json").read_text())
 RUNS = [(case, key) for case, speeds in REF["cases"].items() for key in speeds]
 #: FE (BModes' assumptions, 96 elements) against pyBModes, bending modes.
 FE_RTOL = 5e-5
-#: Chain of 48 bodies against pyBModes, first eight bending modes.
+#: The case's chain (48 or 64 bodies) against pyBModes, first eight bending modes.
 CHAIN_RTOL = 2e-3
 
 
@@ -184,10 +184,10 @@ def _torsion_only(case: str, n: int = 600, *, ratio: bool = False) -> np.ndarray
 @pytest.mark.parametrize("case", list(make_reference.CASES))
 def test_torsion_is_the_tables_torsion_and_pybmodes_reads_the_inertia_otherwise(
         case: str) -> None:
-    """Torsion 1 and 2, parked (torsion on for both cases).
+    """Torsion 1 and 2, parked (torsion on for every case).
 
     rotorsim's FE equals the plain torsion FE of the table (linear polar
-    inertia). pyBModes differs (+6.4e-4 NREL, +1.4e-3 IEA) because it
+    inertia). pyBModes differs (+6.4e-4 NREL, +1.4e-3 IEA, +1.2 % tapered) because it
     interpolates polar inertia / mass instead: the plain FE with that reading
     gives pyBModes' values."""
     rotor = _load(case).with_dofs(("axial", "torsion", "flap", "lag"))
