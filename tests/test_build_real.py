@@ -246,6 +246,28 @@ def test_hinged_simulation_step_resolves_10_hz(hinged_rigid):
     assert crossing_rate(q[:, 1]) == pytest.approx(w_flap, rel=2e-4)
 
 
+def test_hinged_step_follows_the_rotor_speed_above_10_hz(hinged_rigid):
+    """The hinge floor keeps 200 steps per revolution at the run's speed above
+    10 Hz (before, the step stayed 0.5 ms: 100 steps per revolution at 20 Hz) and
+    is unchanged up to 10 Hz; the MJCF keeps the speed-free step."""
+    from rotorsim.sim import simulate
+
+    floor = 0.5 / HINGE_OMEGA_FLOOR
+    res = simulate(hinged_rigid, 20.0, 0.05, spinup_s=0.02, hold_s=0.01, perturb="none",
+                   linear=False)
+    assert res.dt == pytest.approx(1.0 / 4000.0, rel=1e-12)
+    assert simulate(hinged_rigid, 8.0, 0.05, spinup_s=0.02, hold_s=0.01, perturb="none",
+                    linear=False).dt == pytest.approx(floor, rel=1e-12)
+    for speed in (0.0, 4.0, 10.0):
+        assert sim_timestep(hinged_rigid, speed_hz=speed) == pytest.approx(floor, rel=1e-15)
+    for speed in (20.0, 35.0):
+        assert sim_timestep(hinged_rigid, speed_hz=speed) == pytest.approx(
+            1.0 / (200 * speed), rel=1e-15)
+        assert omega_max_estimate(hinged_rigid, speed_hz=speed) == pytest.approx(
+            100.0 * speed, rel=1e-15)
+    assert build_model(hinged_rigid).opt.timestep == pytest.approx(floor, rel=1e-6)
+
+
 def _hinged_tapered(scheme: str) -> RotorSpec:
     """Tapered blade, very stiff in bending, root 0.2 m, flap and lag hinges at 0.6 m."""
     t = _tapered().blade.sections

@@ -57,6 +57,7 @@ __all__ = [
     "build_spec",
     "drive_armature_for",
     "fingerprint",
+    "hinge_floor",
     "omega_max_estimate",
     "sim_timestep",
     "support_omega",
@@ -502,7 +503,20 @@ HINGED_STEPS_PER_REV = 200
 HINGE_OMEGA_FLOOR = 0.5 * HINGED_STEPS_PER_REV * HINGED_MAX_SPEED_HZ
 
 
-def omega_max_estimate(rotor: RotorSpec, *, damped: bool = False) -> float:
+def hinge_floor(speed_hz: float = 0.0) -> float:
+    """Smallest omega_max [rad/s] of a rotor with hinges run at ``speed_hz`` [Hz].
+
+    :data:`HINGED_STEPS_PER_REV` steps per revolution at the larger of
+    ``speed_hz`` and :data:`HINGED_MAX_SPEED_HZ`: :data:`HINGE_OMEGA_FLOOR`
+    up to 10 Hz, proportional to the speed above (an unsprung hinge's
+    frequencies scale with it).
+    """
+    speed = speed_hz if speed_hz > HINGED_MAX_SPEED_HZ else HINGED_MAX_SPEED_HZ
+    return 0.5 * HINGED_STEPS_PER_REV * speed
+
+
+def omega_max_estimate(rotor: RotorSpec, *, damped: bool = False,
+                       speed_hz: float = 0.0) -> float:
     """Upper estimate of the spectral radius of the blades' dynamics [rad/s or 1/s].
 
     Chains: twice the frequency of one full segment on its joint spring, per
@@ -510,9 +524,9 @@ def omega_max_estimate(rotor: RotorSpec, *, damped: bool = False) -> float:
     chain the segment [i d, (i+1) d] of each joint), maximised over joints,
     DOFs and blades (:func:`chain_omega`). Hinges:
     the body on the hinge turning on its spring and the next joint's
-    (:func:`hinge_omega`), and at least
-    :data:`HINGE_OMEGA_FLOOR`, because an unsprung hinge's frequency is set
-    by the rotor speed, which the model does not carry.
+    (:func:`hinge_omega`), and at least :func:`hinge_floor` of
+    ``speed_hz``, because an unsprung hinge's frequency is set by the rotor
+    speed, which the model does not carry.
 
     Parameters
     ----------
@@ -525,11 +539,15 @@ def omega_max_estimate(rotor: RotorSpec, *, damped: bool = False) -> float:
         once it is overdamped (about 4 beta k / m; -1e4 ... -1e6 1/s for
         beta = 1e-3 s on stiff axial joints). Semi-implicit Euler integrates
         joint damping implicitly and needs only the undamped estimate.
+    speed_hz : float
+        Rotor speed [Hz] the model will run at (0: unknown; the MJCF's own
+        step): raises the hinge floor above 10 Hz.
     """
     distinct, _ = _distinct(rotor)
     out = max(chain_omega(b, damped=damped) for b in distinct)
     if any(b.hinge is not None for b in distinct):
-        out = max(out, HINGE_OMEGA_FLOOR, *(hinge_omega(b, damped=damped) for b in distinct))
+        out = max(out, hinge_floor(speed_hz),
+                  *(hinge_omega(b, damped=damped) for b in distinct))
     if rotor.support is not None:
         out = max(out, support_omega(rotor, damped=damped))
     return out
@@ -558,12 +576,12 @@ def support_omega(rotor: RotorSpec, *, damped: bool = False) -> float:
     return out
 
 
-def sim_timestep(rotor: RotorSpec, *, damped: bool = False) -> float:
+def sim_timestep(rotor: RotorSpec, *, damped: bool = False, speed_hz: float = 0.0) -> float:
     """Time step [s] for the integrators: 0.5 / omega_max.
 
     Symplectic Euler is stable for omega*dt < 2; a quarter of that keeps the
     frequency error of the highest modes below 1 % and of the low modes far
-    below (error ~ (omega dt)^2 / 24). ``damped``: as in
-    :func:`omega_max_estimate` (for RK4).
+    below (error ~ (omega dt)^2 / 24). ``damped`` and ``speed_hz`` [Hz]: as in
+    :func:`omega_max_estimate` (for RK4; the speed of the run).
     """
-    return 0.5 / omega_max_estimate(rotor, damped=damped)
+    return 0.5 / omega_max_estimate(rotor, damped=damped, speed_hz=speed_hz)

@@ -165,12 +165,13 @@ def spectral_radius(rotor: RotorSpec) -> float:
         return float(np.abs(np.linalg.eigvals(lin.state_matrix())).max())
 
 
-def _reduced_step(rotor: RotorSpec) -> tuple[float, float | None, str]:
-    """Default RK4 step [s] of a reduced rotor, its spectral radius [1/s], and a note."""
+def _reduced_step(rotor: RotorSpec, speed_hz: float) -> tuple[float, float | None, str]:
+    """Default RK4 step [s] of a reduced rotor run at ``speed_hz`` [Hz], its spectral
+    radius [1/s], and a note."""
     from rotorsim.build import omega_max_estimate
     from rotorsim.errors import AnalysisError
 
-    w = omega_max_estimate(rotor, damped=True)
+    w = omega_max_estimate(rotor, damped=True, speed_hz=speed_hz)
     try:
         rho = spectral_radius(rotor)
     except (AnalysisError, ValueError, ArithmeticError) as exc:
@@ -188,7 +189,8 @@ def _unchanged(rotor: RotorSpec, model: str, rule: str) -> SimDiscretisation:
                              dt_factor=FULL_DT_FACTOR, rule=rule)
 
 
-def sim_discretisation(rotor: RotorSpec, model: str = "reduced") -> SimDiscretisation:
+def sim_discretisation(rotor: RotorSpec, model: str = "reduced", *,
+                       speed_hz: float = 0.0) -> SimDiscretisation:
     """The discretisation :func:`rotorsim.sim.simulate` integrates (rule: module docstring).
 
     Parameters
@@ -198,6 +200,9 @@ def sim_discretisation(rotor: RotorSpec, model: str = "reduced") -> SimDiscretis
     model : str
         ``"reduced"`` (default): the reduced chain where it is valid;
         ``"full"``: the rotor as described.
+    speed_hz : float
+        Rotor speed [Hz] of the run (its hinge floor, see
+        :func:`rotorsim.build.builder.hinge_floor`).
 
     Returns
     -------
@@ -246,10 +251,10 @@ def sim_discretisation(rotor: RotorSpec, model: str = "reduced") -> SimDiscretis
             "flap dropped: it cannot couple linearly with the in-plane motion")
     from rotorsim.build import omega_max_estimate
 
-    dt, rho, step = _reduced_step(out)
+    dt, rho, step = _reduced_step(out, speed_hz)
     return SimDiscretisation(
         model=model, rotor=out, reduced=True, n_bodies=n, dofs=dofs,
         from_bodies=rotor.blade.n_bodies, from_dofs=rotor.blade.dofs,
-        dt_factor=dt * omega_max_estimate(out, damped=True),
+        dt_factor=dt * omega_max_estimate(out, damped=True, speed_hz=speed_hz),
         rule=f"reduced to {n} bodies per blade, DOFs {','.join(dofs)} ({flap}); {step}",
         dt_s=dt, lambda_max_per_s=rho)

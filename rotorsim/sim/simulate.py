@@ -211,9 +211,9 @@ class _Plan:
         return int(round(step * self.dt * 1e9))
 
 
-def _timestep(rotor: RotorSpec, integrator: str, dt: float | None
+def _timestep(rotor: RotorSpec, integrator: str, dt: float | None, speed_hz: float
               ) -> tuple[mujoco.mjtIntegrator, float]:
-    """MuJoCo integrator and time step [s], refused beyond the integrator's stability limit."""
+    """MuJoCo integrator and step [s] at ``speed_hz`` [Hz], refused past its stability limit."""
     if integrator not in INTEGRATORS:
         raise ValueError(f"unknown integrator {integrator!r} "
                          f"(choose from {', '.join(INTEGRATORS)})")
@@ -221,9 +221,9 @@ def _timestep(rotor: RotorSpec, integrator: str, dt: float | None
     # RK4 is explicit in the joint damping too; the Euler family is not.
     damped = integrator == "rk4"
     # float(): the log records repr(dt), which must read back as a number.
-    dt = float(sim_timestep(rotor, damped=damped)) if dt is None else _check_number(
-        "dt", dt, positive=True)
-    w_max = omega_max_estimate(rotor, damped=damped)
+    dt = (float(sim_timestep(rotor, damped=damped, speed_hz=speed_hz)) if dt is None
+          else _check_number("dt", dt, positive=True))
+    w_max = omega_max_estimate(rotor, damped=damped, speed_hz=speed_hz)
     if dt * w_max > limit:
         raise ValueError(f"dt = {dt:g} s is beyond the {integrator} stability limit "
                          f"{limit:g} / omega_max = {limit / w_max:.3g} s")
@@ -245,7 +245,7 @@ def _plan(rotor: RotorSpec, speed_hz: float, duration_s: float, spinup_s: float,
     max_hub_m = _check_number("max_hub_m", max_hub_m, positive=True)
     max_angle_rad = _check_number("max_angle_rad", max_angle_rad, positive=True)
     pert = Perturbation.of(perturb)
-    mj_integrator, dt = _timestep(rotor, integrator, dt)
+    mj_integrator, dt = _timestep(rotor, integrator, dt, speed_hz)
     n_total = int(round(duration_s / dt))
     if n_total < 1:
         raise ValueError(f"duration_s = {duration_s:g} s is shorter than one step ({dt:g} s)")
@@ -569,7 +569,7 @@ def simulate(
         an unknown integrator or model.
     """
     given = rotor
-    disc = sim_discretisation(spec_of(given), model)
+    disc = sim_discretisation(spec_of(given), model, speed_hz=_check_number("speed_hz", speed_hz))
     rotor = disc.rotor
     if dt is None and disc.reduced and integrator == "rk4":
         dt = disc.dt_s
