@@ -3,23 +3,25 @@
 ``tests/data/pybmodes/frequencies.json`` holds pyBModes' frequencies for the section
 tables of the built-in cases ``nrel5mw-blade`` (parked and 12.1 rpm) and
 ``iea15mw-blade`` (parked and 7.56 rpm) and of the issue's fixture
-``tests/cases/tapered-blade.toml`` (parked; and without its tip mass parked, at 4 and
-at 8 Hz), computed by ``tests/data/pybmodes/make_reference.py`` with pyBModes at
-commit 977b3d8 on decks written from the case files (read as TOML; the script imports
-nothing from rotorsim). The values used are Richardson extrapolations of two meshes
-(element boundaries at the stations, 128 to 512 elements; the two differ by at most
-4e-4 relative). pyBModes' ARPACK solve makes them precise to about 1.5e-5
-(``tests/data/pybmodes/README.md``).
+``tests/cases/tapered-blade.toml``: parked; without its tip mass, parked, at 4 and at
+8 Hz; and without it on unsprung flap and lag hinges at 0.5 m from the spin axis
+(BModes' pinned-free root) at 4 and 8 Hz. They were computed by
+``tests/data/pybmodes/make_reference.py`` with pyBModes at commit 977b3d8 on decks
+written from the case files (read as TOML; the script imports nothing from
+rotorsim, and the test reads the same TOML data with rotorsim's parser). The values
+used are Richardson extrapolations of two meshes (element boundaries at the
+stations, 128 to 512 elements; the two differ by at most 4e-4 relative). pyBModes'
+ARPACK solve makes them precise to about 1.5e-5 (``tests/data/pybmodes/README.md``).
 
 BModes' beam has no bending rotary inertia (the section inertias enter torsion only)
 and solves K x = omega^2 M x without a gyroscopic matrix, so the Coriolis coupling of
 lag with elongation is absent. rotorsim's FE reproduces both assumptions with
 ``rotary_inertia=False`` and the axial dof left out; the bending frequencies then agree
 with pyBModes to 2e-5 (measured at 96 elements: at most 2.0e-5, IEA blade at
-7.56 rpm; 1.6e-6 or less for the NREL and tapered blades), parked and rotating. The
-test asserts 5e-5. With the axial dof (the cases' own model) the NREL blade's lag 1
-at 12.1 rpm drops by 3.6e-4: that is the Coriolis coupling, which pyBModes does not
-have.
+7.56 rpm; 1.6e-6 or less for the NREL and tapered blades, hinged too), parked and
+rotating. The test asserts 5e-5. With the axial dof (the cases' own model) the NREL
+blade's lag 1 at 12.1 rpm drops by 3.6e-4: that is the Coriolis coupling, which
+pyBModes does not have.
 
 pyBModes leaves a tip mass out of the centrifugal tension (its tension sums the
 distributed mass only, ``cfe`` in its ``fem/assembly.py``): on the tapered blade at
@@ -38,7 +40,7 @@ interpolated and pyBModes' with the ratio interpolated.
 
 The chain (the case's bodies: 48, 48 and 64; section rotary inertia replaced by
 1e-3 kg m, the axial dof left out) is within 0.2 % of pyBModes for the first eight
-bending modes (measured: 0.18 % at most, tapered blade at 8 Hz).
+bending modes (measured: 0.18 % at most, tapered blade at 8 Hz; 0.12 % hinged).
 """
 
 from __future__ import annotations
@@ -53,9 +55,9 @@ import scipy.linalg
 
 from rotorsim.analysis import mbs_modes
 from rotorsim.build import build_model
-from rotorsim.cases import load_case
 from rotorsim.reference.beam_fe import dominant_kinds, fe_modes
 from rotorsim.spec import RotorSpec
+from rotorsim.spec_toml import rotor_from_dict
 from tests.data.pybmodes import make_reference
 
 DATA = Path(__file__).parent / "data" / "pybmodes"
@@ -68,12 +70,8 @@ CHAIN_RTOL = 2e-3
 
 
 def _load(case: str) -> RotorSpec:
-    """The case of ``make_reference.CASES`` (a built-in case or a test fixture)."""
-    rotor = load_case(str(make_reference.ROOT / make_reference.CASES[case][0]))
-    if case in make_reference.NO_POINT_MASSES:
-        rotor = dataclasses.replace(rotor, blade=dataclasses.replace(rotor.blade,
-                                                                     point_masses=()))
-    return rotor
+    """The case of ``make_reference.CASES``, read by rotorsim from the same TOML data."""
+    return rotor_from_dict(make_reference.case_data(case))
 
 
 def _bmodes_model(rotor: RotorSpec) -> RotorSpec:
@@ -112,7 +110,7 @@ def _matched(case: str, key: str, ours: np.ndarray) -> tuple[np.ndarray, np.ndar
 
 def test_decks_are_made_from_the_committed_cases() -> None:
     """The decks pyBModes solved are the ones the committed cases give today."""
-    for case, (_, speeds) in make_reference.CASES.items():
+    for case, (_, speeds, _) in make_reference.CASES.items():
         blade = make_reference.read_case(case)
         deck = (DATA / "decks" / f"{case}_sec_props.dat").read_text()
         assert deck == make_reference.sec_props(case, blade), case
@@ -181,7 +179,7 @@ def _torsion_only(case: str, n: int = 600, *, ratio: bool = False) -> np.ndarray
     return np.sqrt(w2) / (2.0 * np.pi)
 
 
-@pytest.mark.parametrize("case", list(make_reference.CASES))
+@pytest.mark.parametrize("case", [c for c, speeds in REF["cases"].items() if "0" in speeds])
 def test_torsion_is_the_tables_torsion_and_pybmodes_reads_the_inertia_otherwise(
         case: str) -> None:
     """Torsion 1 and 2, parked (torsion on for every case).

@@ -29,6 +29,8 @@ Modelling choices of the decks (see README.md here):
   leaves the tip mass out of the centrifugal tension, so a case with one is
   run parked only (``tapered-blade``) and rotating without it
   (``tapered-blade-no-tip-mass``);
+- unsprung flap and lag hinges at the blade root become BModes' pinned-free
+  root (``hub_conn`` 4: slopes free, displacements and twist held);
 - ``tw_iner`` = ``str_tw`` = the case's ``twist_deg``;
 - every deck has the full BModes dof set (axial, torsion, flap, lag) with the
   table's own G J, also for a case that leaves torsion out: without offsets,
@@ -52,17 +54,22 @@ import tomllib
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
-#: Case name -> (case file relative to the repository, rotor speeds [rpm]).
-CASES = {
-    "nrel5mw-blade": ("rotorsim/cases/nrel5mw-blade.toml", (0.0, 12.1)),
-    "iea15mw-blade": ("rotorsim/cases/iea15mw-blade.toml", (0.0, 7.56)),
+#: Case name -> (case file relative to the repository, rotor speeds [rpm], changes
+#: to its ``[blade]`` table: a key set to a value, or removed where None).
+CASES: dict[str, tuple[str, tuple[float, ...], dict]] = {
+    "nrel5mw-blade": ("rotorsim/cases/nrel5mw-blade.toml", (0.0, 12.1), {}),
+    "iea15mw-blade": ("rotorsim/cases/iea15mw-blade.toml", (0.0, 7.56), {}),
     # the issue's fixture (tip mass 3 kg), parked: pyBModes leaves the tip mass
     # out of the centrifugal tension, so at speed it is compared without it
-    "tapered-blade": ("tests/cases/tapered-blade.toml", (0.0,)),
-    "tapered-blade-no-tip-mass": ("tests/cases/tapered-blade.toml", (0.0, 240.0, 480.0)),
+    "tapered-blade": ("tests/cases/tapered-blade.toml", (0.0,), {}),
+    "tapered-blade-no-tip-mass": ("tests/cases/tapered-blade.toml", (0.0, 240.0, 480.0),
+                                  {"point_masses": None}),
+    # the same on unsprung flap and lag hinges at 0.5 m from the spin axis (BModes'
+    # pinned-free root, hub_conn 4); parked it has zero-frequency modes
+    "tapered-blade-hinged": ("tests/cases/tapered-blade.toml", (240.0, 480.0),
+                             {"point_masses": None, "root_offset": 0.5,
+                              "hinge": {"offset": 0.5, "dofs": ["flap", "lag"]}}),
 }
-#: Variants that drop the case's point masses.
-NO_POINT_MASSES = ("tapered-blade-no-tip-mass",)
 #: Each station interval is cut into k and 2 k elements, k = 4 x 2^j the smallest
 #: with at least MIN_ELEMENTS elements in all.
 MIN_ELEMENTS = 128
@@ -82,7 +89,7 @@ false     Echo        Echo input file contents to *.echo file if true.
 {hub!r}       hub_rad:    hub radius along blade axis (m)
 0.0       precone:    built-in precone angle (deg)
 0.        bl_thp:     blade pitch setting (deg)
-1         hub_conn:   1=cantilever 2=free-free 3=ax+tor 4=pinned-free
+{hub_conn}         hub_conn:   1=cantilever 2=free-free 3=ax+tor 4=pinned-free
 20        modepr:     number of modes to be printed (-)
 t         TabDelim    (true: tab-delimited output tables)
 f         mid_node_tw  (false: no mid-node twist outputs)
@@ -123,13 +130,37 @@ END of Main Input File Data ****************************************************
 """
 
 
+def case_data(name: str) -> dict:
+    """The whole case of :data:`CASES`, read as TOML, with its ``[blade]`` changes."""
+    path, _, changes = CASES[name]
+    with open(ROOT / path, "rb") as f:
+        data = tomllib.load(f)
+    for key, value in changes.items():
+        if value is None:
+            data["blade"].pop(key, None)
+        else:
+            data["blade"][key] = value
+    data["name"] = name
+    return data
+
+
 def read_case(name: str) -> dict:
-    """The ``[blade]`` table of a case of :data:`CASES`, read as TOML."""
-    with open(ROOT / CASES[name][0], "rb") as f:
-        blade = tomllib.load(f)["blade"]
-    if name in NO_POINT_MASSES:
-        blade.pop("point_masses", None)
-    return blade
+    """The ``[blade]`` table of a case of :data:`CASES`."""
+    return case_data(name)["blade"]
+
+
+def hub_conn(blade: dict) -> int:
+    """BModes' root condition: 1 (cantilever) or 4 (unsprung flap and lag hinges
+    at the blade root)."""
+    hinge = blade.get("hinge")
+    if hinge is None:
+        return 1
+    if (sorted(hinge.get("dofs", [])) != ["flap", "lag"]
+            or hinge.get("offset") != blade["root_offset"]
+            or any(hinge.get(k, 0.0) for k in hinge if k not in ("offset", "dofs"))):
+        raise ValueError(f"BModes takes unsprung flap and lag hinges at the root only, "
+                         f"got {hinge}")
+    return 4
 
 
 def tip_mass(blade: dict) -> float:
@@ -175,7 +206,7 @@ def bmi(name: str, blade: dict, rpm: float, k: int) -> str:
         title=f"{name} at {rpm} rpm, {len(el) - 1} elements (written by make_reference.py)",
         rpm=float(rpm), radius=float(blade["root_offset"] + blade["length"]),
         hub=float(blade["root_offset"]), sec_file=f"{name}_sec_props.dat",
-        tip_mass=tip_mass(blade), nselt=len(el) - 1,
+        tip_mass=tip_mass(blade), hub_conn=hub_conn(blade), nselt=len(el) - 1,
         el_loc=" ".join(repr(float(x)) for x in el))
 
 
@@ -243,7 +274,7 @@ def main() -> None:
         "pybmodes_commit": PYBMODES_COMMIT,
         "cases": {},
     }
-    for name, (_, speeds) in CASES.items():
+    for name, (_, speeds, _) in CASES.items():
         blade = read_case(name)
         (decks / f"{name}_sec_props.dat").write_text(sec_props(name, blade))
         per_speed = {}
