@@ -4,8 +4,10 @@
 tables of the built-in cases ``nrel5mw-blade`` (parked and 12.1 rpm) and
 ``iea15mw-blade`` (parked and 7.56 rpm) and of the issue's fixture
 ``tests/cases/tapered-blade.toml``: parked; without its tip mass, parked, at 4 and at
-8 Hz; and without it on unsprung flap and lag hinges at 0.5 m from the spin axis
-(BModes' pinned-free root) at 4 and 8 Hz. They were computed by
+8 Hz; without it on unsprung flap and lag hinges at 0.5 m from the spin axis
+(BModes' pinned-free root) at 4 and 8 Hz; and without it, parked, with its mass
+centre 20 mm ahead of the elastic axis (flap and torsion modes compared: ``COMPARED``;
+within 1.6e-5). They were computed by
 ``tests/data/pybmodes/make_reference.py`` with pyBModes at commit 977b3d8 on decks
 written from the case files (read as TOML; the script imports nothing from
 rotorsim, and the test reads the same TOML data with rotorsim's parser). The values
@@ -83,13 +85,20 @@ def _pybmodes(case: str, key: str) -> np.ndarray:
     return np.asarray(REF["cases"][case][key]["extrapolated"])
 
 
+#: Mode families compared with pyBModes: its bending modes, except where a mass
+#: centre offset couples flap with torsion; there the lag modes carry the
+#: offset's rotary inertia m e^2, which BModes (no bending rotary inertia) lacks.
+COMPARED = {"tapered-blade-cg": ("flap", "torsion")}
+
+
 def _fe_bending(case: str, key: str, n_elements: int = 96) -> np.ndarray:
-    """rotorsim's FE with BModes' assumptions: flap and lag frequencies [Hz], in order."""
+    """rotorsim's FE with BModes' assumptions: the frequencies [Hz] compared, in order."""
     rpm = REF["cases"][case][key]["rpm"]
     modes = fe_modes(_bmodes_model(_load(case)), rpm / 60.0, n_elements=n_elements,
                      n_modes=14, rotary_inertia=False, axial_force="exact")
+    kinds = COMPARED.get(case, ("flap", "lag"))
     return np.array([f for f, kind in zip(modes.frequencies_hz, dominant_kinds(modes),
-                                          strict=True) if kind in ("flap", "lag")])
+                                          strict=True) if kind in kinds])
 
 
 def _matched(case: str, key: str, ours: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -128,9 +137,12 @@ def test_fe_bending_matches_pybmodes(case: str, key: str) -> None:
     np.testing.assert_allclose(ours, ref, rtol=FE_RTOL, atol=0.0)
 
 
-@pytest.mark.parametrize(("case", "key"), RUNS)
+@pytest.mark.parametrize(("case", "key"), [r for r in RUNS if r[0] not in COMPARED])
 def test_chain_bending_matches_pybmodes(case: str, key: str) -> None:
-    """The case's chain, rotary inertia made negligible, against pyBModes."""
+    """The case's chain, rotary inertia made negligible, against pyBModes.
+
+    Not for an offset mass centre: there the negligible section inertia would
+    change the torsional inertia, which the flap modes couple with."""
     rpm = REF["cases"][case][key]["rpm"]
     rotor = _bmodes_model(_load(case))
     s = rotor.blade.sections
@@ -139,8 +151,9 @@ def test_chain_bending_matches_pybmodes(case: str, key: str) -> None:
         rotor.blade, sections=dataclasses.replace(s, rot_inertia_flap=tiny,
                                                   rot_inertia_lag=tiny)))
     res = mbs_modes(build_model(rotor), rpm / 60.0, n_modes=12)
+    kinds = COMPARED.get(case, ("flap", "lag"))
     chain = np.array([f for f, lab in zip(res.frequencies_hz, res.labels, strict=True)
-                      if lab is not None and lab.family in ("flap", "lag")][:8])
+                      if lab is not None and lab.family in kinds][:8])
     _, ref = _matched(case, key, _fe_bending(case, key, n_elements=48)[:8])
     np.testing.assert_allclose(chain, ref, rtol=CHAIN_RTOL, atol=0.0)
 
@@ -179,7 +192,8 @@ def _torsion_only(case: str, n: int = 600, *, ratio: bool = False) -> np.ndarray
     return np.sqrt(w2) / (2.0 * np.pi)
 
 
-@pytest.mark.parametrize("case", [c for c, speeds in REF["cases"].items() if "0" in speeds])
+@pytest.mark.parametrize("case", [c for c, speeds in REF["cases"].items()
+                                  if "0" in speeds and c not in COMPARED])
 def test_torsion_is_the_tables_torsion_and_pybmodes_reads_the_inertia_otherwise(
         case: str) -> None:
     """Torsion 1 and 2, parked (torsion on for every case).

@@ -76,7 +76,7 @@ tracking and span-wise shapes work on them unchanged.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -96,6 +96,7 @@ from rotorsim.reference.fe_solve import solve
 from rotorsim.spec import RotorSpec
 
 __all__ = [
+    "CG_OFFSET_NOTE",
     "NODE_DOFS",
     "NODE_DOF_KINDS",
     "Extrapolation",
@@ -279,8 +280,25 @@ def fe_modes(rotor: RotorSpec, speed_hz: float, *, n_elements: int = 32,
     full[asm.free] = q
     method = _method_name(n_elements, opts)
     if not asm.dof_names:
-        return labelled(rotor, speed, asm, lam, full, shares, method=method, node_x=asm.node_x)
-    return labelled_general(rotor, speed, asm, lam, full, shares, method=method)
+        out = labelled(rotor, speed, asm, lam, full, shares, method=method, node_x=asm.node_x)
+    else:
+        out = labelled_general(rotor, speed, asm, lam, full, shares, method=method)
+    if speed > 0.0 and _has_cg_offset(rotor):
+        out = replace(out, solver_notes=(*out.solver_notes, CG_OFFSET_NOTE))
+    return out
+
+
+#: Note on an FE result at speed of a rotor with offset mass centres.
+CG_OFFSET_NOTE = ("cg_offset at speed: the FE linearises about the undeformed blade and "
+                  "leaves out the static lag bending the offset mass centre causes (its "
+                  "effect grows as the offset squared; the MBS includes it; "
+                  "docs/fe-reference.md)")
+
+
+def _has_cg_offset(rotor: RotorSpec) -> bool:
+    """Whether an elastic blade of ``rotor`` has a mass centre off its elastic axis."""
+    return any(b.sections is not None and b.sections.cg_offset is not None
+               and any(c != 0.0 for c in b.sections.cg_offset) for b in rotor.blades)
 
 
 def _frozen(a: NDArray) -> NDArray:

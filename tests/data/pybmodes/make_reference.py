@@ -54,6 +54,9 @@ import tomllib
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
+#: mass_per_length of tests/cases/tapered-blade.toml [kg/m].
+TAPERED_MASS = (50.327999999999996, 38.532375, 28.309499999999996, 19.659375,
+                12.581999999999999)
 #: Case name -> (case file relative to the repository, rotor speeds [rpm], changes
 #: to its ``[blade]`` table: a key set to a value, or removed where None).
 CASES: dict[str, tuple[str, tuple[float, ...], dict]] = {
@@ -69,6 +72,16 @@ CASES: dict[str, tuple[str, tuple[float, ...], dict]] = {
     "tapered-blade-hinged": ("tests/cases/tapered-blade.toml", (240.0, 480.0),
                              {"point_masses": None, "root_offset": 0.5,
                               "hinge": {"offset": 0.5, "dofs": ["flap", "lag"]}}),
+    # the same cantilevered, its mass centre 20 mm ahead of the elastic axis
+    # (flap-torsion coupling); the inertias are 3.0e-4 m and 7.5e-3 m [kg m] (the
+    # root's radii of gyration all along: see sec_props on the two readings).
+    # Parked only: at speed the offset's second-order terms differ between the
+    # codes (docs/public-blade.md)
+    "tapered-blade-cg": ("tests/cases/tapered-blade.toml", (0.0,),
+                         {"point_masses": None, "sections": {
+                             "cg_offset": [0.02] * 5,
+                             "rot_inertia_flap": [3.0e-4 * m for m in TAPERED_MASS],
+                             "rot_inertia_lag": [7.5e-3 * m for m in TAPERED_MASS]}}),
 }
 #: Each station interval is cut into k and 2 k elements, k = 4 x 2^j the smallest
 #: with at least MIN_ELEMENTS elements in all.
@@ -138,6 +151,8 @@ def case_data(name: str) -> dict:
     for key, value in changes.items():
         if value is None:
             data["blade"].pop(key, None)
+        elif key == "sections":
+            data["blade"]["sections"].update(value)
         else:
             data["blade"][key] = value
     data["name"] = name
@@ -173,18 +188,30 @@ def tip_mass(blade: dict) -> float:
 
 
 def sec_props(name: str, blade: dict) -> str:
-    """BModes section-properties file of the case's table."""
+    """BModes section-properties file of the case's table.
+
+    pyBModes' torsional mass is ``flp_iner + edge_iner`` alone, with no m e^2
+    term for a mass centre offset e from the elastic axis, so its inertias are
+    taken about the elastic axis: rotorsim's, about the mass centre, plus
+    m e^2 (given to ``edge_iner``; only the sum enters). pyBModes also
+    interpolates inertia / mass between stations where rotorsim interpolates
+    the inertia; a table whose inertia / mass is the same at every station
+    reads the same in both.
+    """
     s = blade["sections"]
     st = s["station"]
     twist = s.get("twist_deg", [0.0] * len(st))
+    cg = s.get("cg_offset", [0.0] * len(st))
     rows = []
     for i, x in enumerate(st):
+        mu = float(s["mass_per_length"][i])
         rows.append(" ".join(f"{v!r}" for v in (
-            float(x), float(twist[i]), float(twist[i]), float(s["mass_per_length"][i]),
-            float(s["rot_inertia_flap"][i]), float(s["rot_inertia_lag"][i]),
+            float(x), float(twist[i]), float(twist[i]), mu,
+            float(s["rot_inertia_flap"][i]), float(s["rot_inertia_lag"][i]) + mu * cg[i] ** 2,
             float(s["ei_flap"][i]), float(s["ei_lag"][i]), float(s["gj"][i]),
-            float(s["ea"][i]), 0.0, 0.0, 0.0)))
-    return (f"{name}: section properties of rotorsim/cases/{name}.toml\n"
+            float(s["ea"][i]), float(cg[i]), 0.0, 0.0)))
+    return (f"{name}: section properties of {CASES[name][0]} "
+            f"(changed by make_reference.py: {sorted(CASES[name][2]) or 'none'})\n"
             f"{len(st)}   n_secs:     number of stations at which properties are specified (-)\n\n"
             "sec_loc str_tw tw_iner mass_den flp_iner edge_iner flp_stff edge_stff "
             "tor_stff axial_stff cg_offst sc_offst tc_offst\n"
