@@ -65,3 +65,16 @@ def test_fe_says_it_leaves_out_the_offsets_static_bending(offset_m: float, speed
     """An FE result at speed of a blade with an offset mass centre carries the note."""
     res = fe_modes(_rotor(offset_m), speed_hz, n_elements=16, n_modes=4)
     assert (CG_OFFSET_NOTE in res.solver_notes) is noted
+
+
+def test_cli_prints_the_note(tmp_path, capsys) -> None:
+    """``rotorsim modes --method fe`` prints the note on stderr, once."""
+    from rotorsim.cli import main
+    from rotorsim.spec_toml import dump_toml
+
+    path = tmp_path / "cg.toml"
+    dump_toml(_rotor(0.02), path)
+    assert main(["modes", str(path), "--speed", "4", "--method", "fe", "--elements", "8",
+                 "--modes", "3"]) == 0
+    err = capsys.readouterr().err
+    assert err.count(f"rotorsim: note: {CG_OFFSET_NOTE}") == 1

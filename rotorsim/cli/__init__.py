@@ -72,8 +72,10 @@ def _bodies(rotor: RotorSpec) -> str:
     return text if text == "rigid" else f"{text} bodies"
 
 
-#: How the notes of :mod:`rotorsim.analysis.extrapolate` begin.
-_RICHARDSON = ("Richardson", "dropped, no partner", "aperiodic eigenvalues are the")
+#: How the notes printed with a modes table begin: those of
+#: :mod:`rotorsim.analysis.extrapolate`, and the FE's cg_offset note.
+_PRINTED_NOTES = ("Richardson", "dropped, no partner", "aperiodic eigenvalues are the",
+                  "cg_offset at speed")
 
 
 def _symmetry_notes(notes: Sequence[str]) -> list[str]:
@@ -202,7 +204,7 @@ def cmd_modes(args: argparse.Namespace) -> int:
     for w in getattr(result, "warnings", lambda: [])():
         print(f"rotorsim: warning: {w}", file=sys.stderr)
     notes = getattr(result, "solver_notes", ())
-    for note in _symmetry_notes(notes) + [n for n in notes if n.startswith(_RICHARDSON)]:
+    for note in _symmetry_notes(notes) + [n for n in notes if n.startswith(_PRINTED_NOTES)]:
         print(f"rotorsim: note: {note}", file=sys.stderr)
     return 0
 
