@@ -36,6 +36,16 @@ def _factor_shifted(m: sp.csc_matrix, d: sp.csc_matrix, k: sp.csc_matrix
     raise np.linalg.LinAlgError("the stiffness matrix is singular at every shift tried")
 
 
+def arnoldi_basis(nev: int, size: int) -> int:
+    """Arnoldi basis size for ``nev`` eigenvalues of an operator of order ``size``.
+
+    ARPACK's minimum, 2 nev + 1, stalled on some spectra: the tapered blade at
+    96 elements took 19 000-23 000 products (17-30 s) for nev = 22 and 28, but 74
+    for 36. With 3 nev + 1 each takes about a hundred (``bench/bench_fe_solve.py``).
+    """
+    return min(size, max(3 * nev + 1, 40))
+
+
 def _eig_shift_invert(m: sp.csc_matrix, d: sp.csc_matrix, k: sp.csc_matrix,
                       n_wanted: int | None
                       ) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
@@ -64,10 +74,7 @@ def _eig_shift_invert(m: sp.csc_matrix, d: sp.csc_matrix, k: sp.csc_matrix,
 
         operator = spla.LinearOperator((2 * n, 2 * n), matvec=op, dtype=np.float64)
         nev = min(n_wanted, 2 * n - 2)
-        # ARPACK's minimum 2 nev + 1 stalled on some spectra: the tapered blade
-        # at 96 elements took 19 000-23 000 products (17-30 s) for nev = 22
-        # and 28 but 74 for 36; with 3 nev + 1 each takes about a hundred.
-        ncv = min(2 * n, max(3 * nev + 1, 40))
+        ncv = arnoldi_basis(nev, 2 * n)
         try:
             v0 = np.cos(np.arange(2 * n) * 0.7) + 1.5  # fixed start: reproducible results
             nu, z = spla.eigs(operator, k=nev, which="LM", tol=1e-13, ncv=ncv, maxiter=20 * n,
