@@ -17,12 +17,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-import scipy.sparse.linalg as spla  # noqa: E402
-
 from rotorsim.reference import fe_solve  # noqa: E402
 from rotorsim.reference.beam_fe import fe_modes  # noqa: E402
 from rotorsim.spec_toml import rotor_from_dict  # noqa: E402
 from tests.data.pybmodes import make_reference  # noqa: E402
+from tests.helpers import counted_fe_products  # noqa: E402
 
 RULES = {
     "2 nev + 1 (ARPACK's minimum)": lambda nev, size: min(size, max(2 * nev + 1, 40)),
@@ -35,16 +34,6 @@ RUNS = [(("torsion", "flap", "lag"), 0.0, 7), (("torsion", "flap", "lag"), 0.0, 
 
 def main() -> None:
     rotor = rotor_from_dict(make_reference.case_data("tapered-blade-no-tip-mass"))
-    products = [0]
-    operator = spla.LinearOperator
-
-    def counting(shape, matvec, dtype):  # noqa: ANN001, ANN202
-        def counted(x):  # noqa: ANN001, ANN202
-            products[0] += 1
-            return matvec(x)
-        return operator(shape, matvec=counted, dtype=dtype)
-
-    fe_solve.spla.LinearOperator = counting
     rule = fe_solve.arnoldi_basis
     print(f"{'dofs':>22} {'n [Hz]':>6} {'modes':>5} | {'baseline s':>10} {'products':>8} | "
           f"{'rotorsim s':>10} {'products':>8} | {'ratio':>6} | highest frequency [Hz]")
@@ -52,10 +41,10 @@ def main() -> None:
         row = []
         for name, basis in RULES.items():
             fe_solve.arnoldi_basis = basis
-            products[0] = 0
             t = time.perf_counter()
-            f = fe_modes(rotor.with_dofs(dofs), speed, n_elements=96, n_modes=n_modes,
-                         axial_force="exact").frequencies_hz
+            with counted_fe_products() as products:
+                f = fe_modes(rotor.with_dofs(dofs), speed, n_elements=96, n_modes=n_modes,
+                             axial_force="exact").frequencies_hz
             row.append((time.perf_counter() - t, products[0], f[-1], name))
         fe_solve.arnoldi_basis = rule
         (tb, pb, fb, _), (tr, pr, fr, _) = row

@@ -387,29 +387,18 @@ def test_span_shapes_follow_the_symmetry_adapted_shapes():
             np.testing.assert_array_equal(m.fe_shapes[comp][:, k, 0], 0)
 
 
-def test_arnoldi_converges_where_the_minimal_basis_stalled(monkeypatch) -> None:
+def test_arnoldi_converges_where_the_minimal_basis_stalled() -> None:
     """Regression: with ARPACK's minimal basis (2 nev + 1 vectors) the tapered blade
     at 96 elements (torsion, flap, lag; parked; 7 modes, nev = 22) took 19 345
     operator products, about 17 s; with 3 nev + 1 it takes 68. The frequencies are
     the converged FE's (tests/test_fe_real.py, rtol 1e-8 there) either way."""
-    import scipy.sparse.linalg as spla
-
-    from rotorsim.reference import fe_solve
     from rotorsim.spec_toml import rotor_from_dict
     from tests.data.pybmodes import make_reference
+    from tests.helpers import counted_fe_products
 
-    products = [0]
-    operator = spla.LinearOperator
-
-    def counting(shape, matvec, dtype):  # noqa: ANN001, ANN202
-        def counted(x):  # noqa: ANN001, ANN202
-            products[0] += 1
-            return matvec(x)
-        return operator(shape, matvec=counted, dtype=dtype)
-
-    monkeypatch.setattr(fe_solve.spla, "LinearOperator", counting)
     rotor = rotor_from_dict(make_reference.case_data("tapered-blade-no-tip-mass"))
-    modes = fe_modes(rotor.with_dofs(("torsion", "flap", "lag")), 0.0, n_elements=96,
-                     n_modes=7, axial_force="exact")
+    with counted_fe_products() as products:
+        modes = fe_modes(rotor.with_dofs(("torsion", "flap", "lag")), 0.0, n_elements=96,
+                         n_modes=7, axial_force="exact")
     assert 0 < products[0] < 1000
     assert modes.frequencies_hz[0] == pytest.approx(1.01584, rel=2e-5)
