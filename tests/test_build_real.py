@@ -268,6 +268,22 @@ def test_hinged_step_follows_the_rotor_speed_above_10_hz(hinged_rigid):
     assert build_model(hinged_rigid).opt.timestep == pytest.approx(floor, rel=1e-6)
 
 
+def test_spin_up_divergence_of_a_free_lag_hinge_says_what_to_try(hinged_rigid):
+    """hinged-rigid (free lag hinge with damper) cannot follow a spin-up from rest:
+    the run stops, and its reason names the spin-up and --start equilibrium; started
+    at speed the same run is sound."""
+    from rotorsim.sim import simulate
+
+    res = simulate(hinged_rigid, 5.0, 2.0, spinup_s=1.5, hold_s=0.1, perturb="none",
+                   linear=False)
+    assert res.status == "diverged"
+    assert "hinge/lag" in res.reason and "during the spin-up from rest" in res.reason
+    assert "--start equilibrium" in res.reason
+    ok = simulate(hinged_rigid, 5.0, 0.5, hold_s=0.1, perturb="lag:0:0.01", linear=False,
+                  start="equilibrium")
+    assert ok.status == "ok", ok.reason
+
+
 def _hinged_tapered(scheme: str) -> RotorSpec:
     """Tapered blade, very stiff in bending, root 0.2 m, flap and lag hinges at 0.6 m."""
     t = _tapered().blade.sections

@@ -13,7 +13,7 @@ import numpy as np
 from rotorsim.build.names import DRIVE_JOINT, HUB_BODY, ROTOR_BODY, SUPPORT_BODY
 from rotorsim.spec import RotorSpec
 
-__all__ = ["Probe"]
+__all__ = ["Probe", "spinup_hint"]
 
 
 # Hamilton product a * b = L(a) b: L's rows pick and sign a's components
@@ -120,3 +120,19 @@ class Probe:
         # R^T d as the row vector d R, for every body at once.
         trans = np.matmul((data.xpos[1:] - data.xpos[par])[:, None, :], rot)[:, 0, :]
         return trans, _quat_mul(data.xquat[par] * _CONJ, data.xquat[1:])
+
+
+def spinup_hint(joint: str, t_s: float, start: str, spinup_s: float) -> str:
+    """What to try when a root hinge ``joint`` leaves its bounds at ``t_s`` [s]
+    during a spin-up from rest (``start``, ``spinup_s`` [s]), else "".
+
+    A blade on a soft or free lag hinge lags behind the drive's acceleration
+    (the centrifugal stiffness that holds it grows with the speed squared, the
+    inertial torque with the acceleration), so a spin-up from rest can swing it
+    past the bound where the spun-up rotor is sound.
+    """
+    if start != "rest" or t_s > spinup_s or "/hinge/" not in joint:
+        return ""
+    return (" during the spin-up from rest (a blade on a soft or free hinge lags behind "
+            "the drive's acceleration: --start equilibrium starts at speed, or --spinup "
+            "longer)")

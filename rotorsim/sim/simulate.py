@@ -6,9 +6,8 @@ A run has three phases (``docs/simulation.md``):
    (``ctrl``) follows a quintic "smootherstep" from 0 to Omega, and the
    drive follows it through its governor (time constant 0.05 s); with
    ``start="equilibrium"`` there is none: the run starts at speed, in the
-   spun-up equilibrium (a blade on a free lag hinge cannot follow a spin-up:
-   it swings back until centrifugal stiffness, which grows with Omega^2,
-   catches it);
+   spun-up equilibrium (for blades on free lag hinges, which swing back in a
+   spin-up from rest: :func:`rotorsim.sim.probe.spinup_hint`);
 2. **hold** at speed for ``hold_s``;
 3. **perturbation** at t_p = spinup_s + hold_s, then the free response up to
    ``duration_s`` (total simulated time, counted from t = 0).
@@ -47,7 +46,7 @@ from rotorsim.sim.lineargrowth import LinearGrowth, linear_growth, skipped
 from rotorsim.sim.log import DEFAULT_CHUNK_SIZE, LOG_FORMAT, LogWriter
 from rotorsim.sim.logschema import scene_entities
 from rotorsim.sim.perturb import Kick, Perturbation, prepare_kick
-from rotorsim.sim.probe import Probe
+from rotorsim.sim.probe import Probe, spinup_hint
 from rotorsim.sim.views import TrajectoryViews
 from rotorsim.spec import RotorSpec
 from rotorsim.spec_toml import dumps_toml
@@ -295,8 +294,7 @@ def _progress(plan: _Plan, enabled: bool) -> ProgressBar:
         rate = t / elapsed_s if elapsed_s > 0 else 0.0
         return f"{100 * frac:5.1f}%  t = {t:.3f} / {total:g} s  {rate:.3g} sim-s/s "
 
-    # At most five redraws a second: a redraw per sample would cost more
-    # than the sample on small models.
+    # At most five redraws a second: one per sample costs more than a small model's sample.
     return ProgressBar(plan.n_total * plan.dt, describe=describe, min_interval_s=0.2,
                        enabled=enabled)
 
@@ -361,8 +359,10 @@ class _Run:
             a = np.abs(q[hinges])
             j = int(np.argmax(a))
             if a[j] > plan.max_angle_rad:
-                return (f"joint {self.probe.names[hinges[j]]} at {q[hinges[j]]:.4g} rad exceeds "
-                        f"max_angle_rad = {plan.max_angle_rad:g} rad at t = {t_ns / 1e9:.4f} s")
+                name = self.probe.names[hinges[j]]
+                return (f"joint {name} at {q[hinges[j]]:.4g} rad exceeds max_angle_rad = "
+                        f"{plan.max_angle_rad:g} rad at t = {t_ns / 1e9:.4f} s"
+                        + spinup_hint(name, t_ns / 1e9, plan.start, plan.spinup_s))
         return ""
 
     def health(self) -> str:
