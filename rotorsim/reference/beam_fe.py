@@ -297,8 +297,8 @@ CG_OFFSET_NOTE = ("cg_offset at speed: the FE linearises about the undeformed bl
 
 def _has_cg_offset(rotor: RotorSpec) -> bool:
     """Whether an elastic blade of ``rotor`` has a mass centre off its elastic axis."""
-    return any(b.sections is not None and b.sections.cg_offset is not None
-               and any(c != 0.0 for c in b.sections.cg_offset) for b in rotor.blades)
+    return any(b.sections is not None and b.sections.has("cg_offset")
+               and any(b.sections.cg_offset) for b in rotor.blades)
 
 
 def _frozen(a: NDArray) -> NDArray:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from rotorsim.build.names import DRIVE_JOINT, HUB_BODY, ROTOR_BODY, SUPPORT_BODY
+from rotorsim.build.names import DRIVE_JOINT, HUB_BODY, ROTOR_BODY, SUPPORT_BODY, parse_dof
 from rotorsim.spec import RotorSpec
 
 __all__ = ["Probe", "spinup_hint"]
@@ -131,7 +131,7 @@ def spinup_hint(joint: str, t_s: float, start: str, spinup_s: float) -> str:
     inertial torque with the acceleration), so a spin-up from rest can swing it
     past the bound where the spun-up rotor is sound.
     """
-    if start != "rest" or t_s > spinup_s or "/hinge/" not in joint:
+    if start != "rest" or t_s > spinup_s or not parse_dof(joint).hinge:
         return ""
     return (" during the spin-up from rest (a blade on a soft or free hinge lags behind "
             "the drive's acceleration: --start equilibrium starts at speed, or --spinup "
