@@ -58,8 +58,15 @@ from rotorsim.analysis.periodic_setup import (
     linearise_at,
     setup,
 )
-from rotorsim.common.eigsolve import REAL_TOL, rightmost
-from rotorsim.common.floquet import floquet, fourier_interpolant, monodromy
+from rotorsim.common.eigsolve import GROWTH_THRESHOLD, REAL_TOL, rightmost
+from rotorsim.common.floquet import (
+    floquet,
+    fourier_interpolant,
+    monodromy,
+    multiplier_change,
+    resolved,
+    stiffness_index,
+)
 from rotorsim.errors import AnalysisError
 
 __all__ = [
@@ -170,24 +177,67 @@ def _frame_map(ps: PeriodicSetup, frame: str | None) -> Callable[[Any], np.ndarr
     return r
 
 
-def _multiplier_change(mu_a: np.ndarray, mu_b: np.ndarray, period: float) -> float:
-    """Largest exponent change [1/s] between two multiplier sets, matched nearest first."""
-    free = list(range(len(mu_b)))
-    worst = 0.0
-    for m in mu_a[np.argsort(-np.abs(mu_a))]:
-        j = min(free, key=lambda i: abs(mu_b[i] - m))
-        free.remove(j)
-        worst = max(worst, abs(complex(np.log(mu_b[j] / m))) / period)
-    return worst
+def integrator(samples: np.ndarray, period: float, n_steps: int) -> str:
+    """The monodromy integrator for these samples: ``magnus6``, or ``cf4`` when stiff.
+
+    Stiff means a step longer than :data:`STIFF_INDEX` / rho(A) (an elastic
+    blade's fast modes at a low rotor speed), where the Magnus series of a
+    step diverges: ``magnus6`` then returns wrong growth rates or overflows,
+    and the commutator-free ``cf4`` does not (:mod:`rotorsim.common.floquet`).
+    """
+    return "cf4" if stiffness_index(samples, period, n_steps) > STIFF_INDEX else "magnus6"
+
+
+def _failed(ps: PeriodicSetup, exc: Exception) -> AnalysisError:
+    return AnalysisError(f"Floquet analysis at {ps.eq.speed_hz:g} Hz failed: {exc}")
+
+
+def _warn_aliases(samples: np.ndarray, fl: Any, period: float, warnings: list[str],
+                  n_samples: int) -> None:
+    """Say so when modes are faster than the sampling of the periodic parts resolves.
+
+    The frequencies come from the dominant harmonic of each periodic part,
+    sampled at the steps: a mode faster than half the sampling rate shows up
+    folded, anywhere in the band, and the top-quarter energy test does not
+    see it. Its growth rate is unaffected. The mean of A tells how many such
+    modes there are (those damped beyond resolution excepted).
+    """
+    # Listed are harmonics below a quarter of the samples (ALIASED_SHARE).
+    limit = 2.0 * math.pi * (fl.resolution // 4) / period  # rad/s
+    lam = np.linalg.eigvals(np.asarray(samples).mean(axis=0))
+    floor = math.log(1e-10) / period + float(np.max(fl.eigenvalues.real))
+    sel = (lam.imag > limit) & (lam.real > floor)
+    if np.any(sel):
+        top = float(np.max(lam.imag[sel]))
+        # The refinement check doubles the default 4 M steps: 2 M harmonics listed.
+        need = int(math.ceil(1.25 * top * period / (2.0 * math.pi) / 2.0))
+        warnings.append(f"{int(np.sum(sel))} mode(s) are faster than the {fl.resolution} "
+                        f"samples per revolution resolve ({limit / (2.0 * math.pi):.4g} Hz, "
+                        f"up to {top / (2.0 * math.pi):.4g} Hz): listed "
+                        "frequencies may be their aliases (growth rates are not affected); "
+                        f"--samples {max(need, 2 * n_samples)} resolves them")
 
 
 def _growth_floquet(ps: PeriodicSetup, n_samples: int, n_steps: int) -> complex:
     """Rightmost principal exponent [1/s] (frequency folded into +-Omega/2), no checks."""
     period = 1.0 / ps.eq.speed_hz
-    a_of_t = fourier_interpolant(_samples(ps, n_samples), period)
-    phi = monodromy(a_of_t, period, n_steps=n_steps, vectorized=True)
-    lam = np.log(np.linalg.eigvals(phi[-1]).astype(complex)) / period
+    samples = _samples(ps, n_samples)
+    a_of_t = fourier_interpolant(samples, period)
+    try:
+        phi = monodromy(a_of_t, period, method=integrator(samples, period, n_steps),
+                        n_steps=n_steps, vectorized=True)
+    except ArithmeticError as exc:
+        raise _failed(ps, exc) from None
+    with np.errstate(divide="ignore"):  # an underflowed multiplier: log 0 = -inf
+        lam = np.log(np.linalg.eigvals(phi[-1]).astype(complex)) / period
     return complex(lam[int(np.argmax(lam.real))])
+
+
+#: h rho(A) above which :func:`integrator` takes ``cf4`` (measured: docs/linearisation.md).
+STIFF_INDEX = 1.0
+#: Energy share in the top quarter of the sampled harmonics above which a Floquet
+#: mode's frequency is aliased: it is left out of the listed modes.
+ALIASED_SHARE = 0.5
 
 
 def _default_steps(n_samples: int) -> int:
@@ -283,12 +333,14 @@ def periodic_modes(model: mujoco.MjModel, speed_hz: float, *, analysis: str = "a
     return _constant_modes(ps, choice, used, reason, n_modes, warnings)
 
 
-def _keep(lam: np.ndarray, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
+def _keep(lam: np.ndarray, n_modes: int, valid: np.ndarray | None = None
+          ) -> tuple[np.ndarray, np.ndarray]:
     """Indices of the oscillatory (Im > 0, lowest first) and the real (rightmost first) ones."""
     mag = np.abs(lam) + 1e-300
-    osc = np.nonzero(lam.imag > REAL_TOL * mag)[0]
+    ok = np.ones(len(lam), dtype=bool) if valid is None else valid
+    osc = np.nonzero(ok & (lam.imag > REAL_TOL * mag))[0]
     osc = osc[np.lexsort((lam[osc].real, lam[osc].imag))][:n_modes]
-    real = np.nonzero(np.abs(lam.imag) <= REAL_TOL * mag)[0]
+    real = np.nonzero(ok & (np.abs(lam.imag) <= REAL_TOL * mag))[0]
     real = real[np.argsort(-lam[real].real, kind="stable")][:n_modes]
     return osc, real
 
@@ -323,24 +375,43 @@ def _floquet_modes(ps: PeriodicSetup, choice: AnalysisChoice, reason: str, n_mod
     steps = n_steps or _default_steps(n_samples)
     samples = _samples(ps, n_samples)
     a_of_t = fourier_interpolant(samples, period)
+    method = integrator(samples, period, steps)
     frame = _floquet_frame(ps)
     n = ps.lin.n_dof
     w = np.concatenate([ps.frames.mass_weights(ps.lin.mass, frame), np.zeros(n)])
     try:
-        fl = floquet(a_of_t, period, n_steps=steps, vectorized=True,
+        fl = floquet(a_of_t, period, method=method, n_steps=steps, vectorized=True,
                      frame_transform=_frame_map(ps, frame), frame=frame or "mujoco",
                      weights=w, check=check)
     except ArithmeticError as exc:
-        raise AnalysisError(f"Floquet analysis at {ps.eq.speed_hz:g} Hz failed: {exc}") from None
+        raise _failed(ps, exc) from None
     warnings += list(fl.notes)
+    keep = resolved(fl.multipliers)
+    if not np.all(keep):
+        floor = math.log(1e-10 * float(np.max(np.abs(fl.multipliers)))) / period
+        warnings.append(f"{int(np.sum(~keep))} exponent(s) not resolved and not listed: "
+                        "multipliers below 1e-10 of the largest, i.e. modes with growth "
+                        f"rates below {floor:.3g} 1/s")
+    _warn_aliases(samples, fl, period, warnings, n_samples)
+    fast = keep & (fl.alias_shares > ALIASED_SHARE)
+    if np.any(fast):
+        top = float(np.max(fl.eigenvalues.real[fast]))
+        warnings.append(f"{int(np.sum(fast))} exponent(s) faster than the {fl.resolution} "
+                        "samples per revolution resolve (most of their energy in the top "
+                        "quarter of the sampled harmonics, so their frequency is aliased): "
+                        "not listed; the largest growth rate among them is "
+                        f"{top:.3g} 1/s{' (UNSTABLE)' if top > GROWTH_THRESHOLD else ''}")
+        keep = keep & ~fast
     info: dict[str, Any] = {"samples": int(n_samples), "steps": int(fl.resolution),
+                            "method": method,
                             "change_per_s": float(fl.change_per_s), "samples_change_per_s": None,
                             "max_multiplier": float(np.max(np.abs(fl.multipliers)))}
     if check:
         half = fourier_interpolant(samples[::2], period)
-        mu_half = np.linalg.eigvals(monodromy(half, period, n_steps=fl.resolution,
+        mu_half = np.linalg.eigvals(monodromy(half, period, method=method,
+                                              n_steps=fl.resolution,
                                               vectorized=True)[-1]).astype(complex)
-        change = _multiplier_change(fl.multipliers, mu_half, period)
+        change = multiplier_change(fl.multipliers, mu_half, period)
         info["samples_change_per_s"] = change
         if not change <= SAMPLES_TOL:
             warnings.append(f"Floquet not converged in the azimuth samples: exponents change "
@@ -348,15 +419,15 @@ def _floquet_modes(ps: PeriodicSetup, choice: AnalysisChoice, reason: str, n_mod
                             f"(tolerance {SAMPLES_TOL:.0e}); give more samples")
     # The periodic parts for the other frame and the labels: the same monodromy
     # (same steps), eigenvectors matched to the exponents by their multipliers.
-    phi = monodromy(a_of_t, period, n_steps=fl.resolution, vectorized=True)
+    phi = monodromy(a_of_t, period, method=method, n_steps=fl.resolution, vectorized=True)
     mu, vec = np.linalg.eig(phi[-1])
     lam = fl.eigenvalues
-    osc, real = _keep(lam, n_modes)
+    osc, real = _keep(lam, n_modes, keep)
     idx = np.concatenate([osc, real])
     cols = [int(np.argmin(np.abs(mu - fl.multipliers[i]))) for i in idx]
     times = period * np.arange(fl.resolution) / fl.resolution
     lam0 = np.log(mu[cols].astype(complex)) / period
-    parts = np.einsum("jab,bm->jam", phi[:-1, :n, :], vec[:, cols]) * \
+    parts = np.matmul(phi[:-1, :n, :], vec[:, cols]) * \
         np.exp(-np.outer(times, lam0))[:, None, :]
     psis = ps.omega * times
     return label_periodic(ps, "floquet", reason, choice, frame or "mujoco", lam[idx], lam0,

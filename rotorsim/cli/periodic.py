@@ -76,8 +76,9 @@ def modes_command(args: argparse.Namespace, rotor: RotorSpec, error: type[Except
             extra = ("" if fl.get("samples_change_per_s") is None
                      else f", {fl['samples_change_per_s']:.1e} 1/s from M/2 samples")
             print(f"Floquet: M = {fl['samples']} azimuth samples, {fl['steps']} Magnus steps "
-                  f"per revolution; exponents change {fl['change_per_s']:.1e} 1/s on step "
-                  f"refinement{extra}; largest |multiplier| {fl['max_multiplier']:.6f}")
+                  f"({fl.get('method', 'magnus6')}) per revolution; exponents change "
+                  f"{fl['change_per_s']:.1e} 1/s on step refinement{extra}; largest "
+                  f"|multiplier| {fl['max_multiplier']:.6f}")
         print("frequencies in the fixed and the rotating frame (share: energy of the dominant "
               "harmonic there)")
         print(res.table())

@@ -23,21 +23,11 @@ is the eigenvalue's own frequency.
 
 Integrators
 -----------
-The growth errors of an Euler transition matrix (order Omega^2 dt) would
-swamp the small growth rates that decide ground resonance; both integrators
-here are of high order on the continuous system:
+:func:`rotorsim.common.monodromy.monodromy` (``magnus6``, ``cf4``,
+``dop853``; re-exported here). :func:`floquet` repeats the computation with
+twice the steps (or a 100 times tighter tolerance) and reports the change of
+the resolved exponents.
 
-- ``magnus6`` (default): the sixth-order Magnus integrator with three Gauss-
-  Legendre nodes per step (Blanes, Casas, Oteo and Ros, Phys. Rep. 470, 2009,
-  section 5): each step is an exact matrix exponential of a commutator
-  series, so it is exact for a constant A and its error comes from the time
-  variation of A only, not from the system's own (fast) frequencies. Fixed
-  steps, all A evaluations and exponentials batched.
-- ``dop853``: :func:`scipy.integrate.solve_ivp` (Dormand-Prince 8(5,3)) on
-  the n^2 matrix ODE with tight tolerances; an independent check.
-
-:func:`floquet` also repeats the computation with twice the steps (or a 100
-times tighter tolerance) and reports the change of the exponents.
 
 Hill's method
 -------------
@@ -62,27 +52,35 @@ harmonics (aliasing).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import scipy.linalg
 
 from rotorsim.blas import one_blas_thread
 from rotorsim.common.eigsolve import GROWTH_THRESHOLD, REAL_TOL
 from rotorsim.common.modes import EigenvalueViews, Modes
+from rotorsim.common.monodromy import (
+    METHODS,
+    System,
+    _evaluate,
+    fourier_interpolant,
+    monodromy,
+    stiffness_index,
+)
 
 __all__ = [
+    "METHODS",
     "FloquetResult",
     "floquet",
     "fourier_interpolant",
     "hill",
     "monodromy",
+    "multiplier_change",
+    "resolved",
+    "stiffness_index",
 ]
 
-#: Gauss-Legendre nodes on [0, 1] of the sixth-order Magnus step.
-_GAUSS3 = (0.5 - math.sqrt(15.0) / 10.0, 0.5, 0.5 + math.sqrt(15.0) / 10.0)
 #: Multipliers closer than this (relative to max(|mu|, 1)) count as clustered.
 _CLUSTER_TOL = 1e-6
 #: Multipliers within this angle [rad] of the negative real axis are flagged.
@@ -96,115 +94,6 @@ _AMBIGUOUS_SHARE = 0.8
 #: Energy fraction above which the top quarter of the sampled harmonics counts as aliasing.
 _ALIAS_SHARE = 1e-6
 
-System = Callable[[Any], np.ndarray]
-
-
-def _evaluate(system: System, times: np.ndarray, vectorized: bool) -> np.ndarray:
-    """A at each time, stacked (m, n, n)."""
-    if vectorized:
-        out = np.asarray(system(times), dtype=float)
-        if out.ndim != 3 or out.shape[0] != len(times):
-            raise ValueError("a vectorized system must return (len(t), n, n) for an array t")
-        return out
-    return np.array([np.asarray(system(float(t)), dtype=float) for t in times])
-
-
-def _comm(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return a @ b - b @ a
-
-
-def _magnus6(system: System, period: float, n_steps: int, vectorized: bool, t0: float
-             ) -> np.ndarray:
-    """Phi(t_j), j = 0 .. n_steps, t_j = t0 + j T / n_steps (sixth-order Magnus)."""
-    h = period / n_steps
-    starts = t0 + h * np.arange(n_steps)
-    nodes = np.concatenate([starts + c * h for c in _GAUSS3])
-    a = _evaluate(system, nodes, vectorized)
-    n = a.shape[-1]
-    a1, a2, a3 = a.reshape(3, n_steps, n, n)
-    r15 = math.sqrt(15.0)
-    alpha1 = h * a2
-    alpha2 = (r15 * h / 3.0) * (a3 - a1)
-    alpha3 = (10.0 * h / 3.0) * (a3 - 2.0 * a2 + a1)
-    c1 = _comm(alpha1, alpha2)
-    c2 = -_comm(alpha1, 2.0 * alpha3 + c1) / 60.0
-    omega = alpha1 + alpha3 / 12.0 + _comm(-20.0 * alpha1 - alpha3 + c1, alpha2 + c2) / 240.0
-    steps = scipy.linalg.expm(omega)
-    phi = np.empty((n_steps + 1, n, n))
-    phi[0] = np.eye(n)
-    for j in range(n_steps):
-        phi[j + 1] = steps[j] @ phi[j]
-    return phi
-
-
-def _dop853(system: System, period: float, n_samples: int, rtol: float, t0: float
-            ) -> np.ndarray:
-    """Phi(t_j) at t_j = t0 + j T / n_samples, j = 0 .. n_samples (DOP853)."""
-    # Imported here: scipy.integrate loads scipy.sparse.linalg, which
-    # ``import rotorsim`` leaves out (docs/architecture.md).
-    import scipy.integrate
-
-    n = np.asarray(system(t0)).shape[0]
-
-    def rhs(t: float, y: np.ndarray) -> np.ndarray:
-        return (np.asarray(system(t), dtype=float) @ y.reshape(n, n)).ravel()
-
-    times = t0 + period * np.arange(n_samples + 1) / n_samples
-    sol = scipy.integrate.solve_ivp(rhs, (t0, t0 + period), np.eye(n).ravel(),
-                                    method="DOP853", t_eval=times, rtol=rtol,
-                                    atol=rtol * 1e-3)
-    if not sol.success:
-        raise ArithmeticError(f"DOP853 failed over the period: {sol.message}")
-    return sol.y.T.reshape(n_samples + 1, n, n)
-
-
-def monodromy(system: System, period: float, *, method: str = "magnus6", n_steps: int = 128,
-              rtol: float = 1e-11, vectorized: bool = False, t0: float = 0.0) -> np.ndarray:
-    """Transition matrices Phi(t_j) over one period, Phi(t0) = I; the last is the monodromy.
-
-    Parameters
-    ----------
-    system : callable
-        ``A(t)`` [1/s] at time t [s], (n, n); with ``vectorized`` it takes an
-        array of times and returns (m, n, n).
-    period : float
-        T [s].
-    method : str
-        ``"magnus6"`` (fixed ``n_steps``) or ``"dop853"`` (tolerance ``rtol``,
-        output at ``n_steps`` equal intervals).
-    n_steps : int
-        Steps (magnus6) or output intervals (dop853) per period.
-    rtol : float
-        Relative tolerance of DOP853 [-].
-    vectorized : bool
-        ``system`` accepts an array of times (magnus6 only; faster).
-    t0 : float
-        Start time [s].
-
-    Returns
-    -------
-    numpy.ndarray
-        (n_steps + 1, n, n): Phi at t0 + j T / n_steps.
-    """
-    if not (period > 0 and math.isfinite(period)):
-        raise ValueError(f"the period must be positive and finite, got {period!r} s")
-    if n_steps < 4:
-        raise ValueError(f"n_steps must be >= 4, got {n_steps}")
-    if method not in ("magnus6", "dop853"):
-        raise ValueError(f"method must be 'magnus6' or 'dop853', got {method!r}")
-    # One BLAS thread: many small products, where threads only contend (rotorsim.blas).
-    with one_blas_thread():
-        if method == "magnus6":
-            phi = _magnus6(system, period, n_steps, vectorized, t0)
-        else:
-            scalar = system
-            if vectorized:
-                def scalar(t: float) -> np.ndarray:
-                    return np.asarray(system(np.array([t])))[0]
-            phi = _dop853(scalar, period, n_steps, rtol, t0)
-    if not np.all(np.isfinite(phi)):
-        raise ArithmeticError("the transition matrix over the period is not finite")
-    return phi
 
 
 @dataclass(frozen=True, eq=False)
@@ -228,9 +117,9 @@ class FloquetResult(EigenvalueViews):
     harmonic_shares : numpy.ndarray
         (n,) energy share of the dominant harmonic of each mode [-].
     method : str
-        ``magnus6``, ``dop853`` or ``hill``.
+        ``magnus6``, ``cf4``, ``dop853`` or ``hill``.
     resolution : int
-        Steps per period (magnus6), output intervals (dop853) or harmonics H (hill).
+        Steps per period (magnus6, cf4), output intervals (dop853) or harmonics H (hill).
     change_per_s : float
         Largest change of an exponent [1/s] when the resolution was refined
         (NaN when not checked).
@@ -238,6 +127,10 @@ class FloquetResult(EigenvalueViews):
         The frame of the frequencies (what ``frame_transform`` mapped to).
     notes : tuple of str
         Why the result is not sure; empty when it is.
+    alias_shares : numpy.ndarray or None
+        (n,) energy share of each mode in the top quarter of the sampled
+        harmonics [-]: near 1, the mode is faster than the sampling resolves
+        and its frequency is aliased (None for ``hill``).
     """
 
     period: float
@@ -251,6 +144,7 @@ class FloquetResult(EigenvalueViews):
     change_per_s: float = math.nan
     frame: str = ""
     notes: tuple[str, ...] = field(default=())
+    alias_shares: np.ndarray | None = None
 
     __hash__ = None  # type: ignore[assignment]  # holds arrays
 
@@ -308,43 +202,55 @@ def _weights(weights: np.ndarray | None, n: int) -> np.ndarray:
     return w
 
 
-def _dominant(coef: np.ndarray, harmonics: np.ndarray, w: np.ndarray
-              ) -> tuple[np.ndarray, np.ndarray, list[str]]:
-    """Dominant harmonic per mode from Fourier coefficients (m, n_state, n_modes)."""
+def _dominant(coef: np.ndarray, harmonics: np.ndarray, w: np.ndarray,
+              judged: np.ndarray | None = None
+              ) -> tuple[np.ndarray, np.ndarray, list[str], np.ndarray]:
+    """Dominant harmonic, its share, notes and alias share per mode (coef: (m, n_state, n_modes)).
+
+    The notes concern the modes in ``judged`` (default all): an unresolved
+    mode's periodic part is noise and says nothing about the resolution.
+    """
     energy = np.einsum("c,kcm->km", w, np.abs(coef) ** 2)  # (harmonic, mode)
     total = energy.sum(axis=0)
     total = np.where(total > 0, total, 1.0)
     best = np.argmax(energy, axis=0)
     shares = energy[best, np.arange(energy.shape[1])] / total
     notes = []
+    mask = np.ones(energy.shape[1], dtype=bool) if judged is None else judged
     ordered = np.sort(energy, axis=0)
     if energy.shape[0] > 1:
         second = ordered[-2] / np.where(ordered[-1] > 0, ordered[-1], 1.0)
-        amb = np.nonzero(second > _AMBIGUOUS_SHARE)[0]
+        amb = np.nonzero(mask & (second > _AMBIGUOUS_SHARE))[0]
         if len(amb):
             notes.append(f"{len(amb)} mode(s) without a dominant harmonic (two harmonics "
                          f"within {_AMBIGUOUS_SHARE:.0%} in energy): frequency ambiguous")
     high = np.abs(harmonics) >= len(harmonics) // 4
     alias = energy[high].sum(axis=0) / total
-    if np.any(alias > _ALIAS_SHARE):
-        notes.append(f"up to {float(alias.max()):.1e} of a mode's energy in the highest "
+    judged_alias = np.where(mask, alias, 0.0)
+    if np.any(judged_alias > _ALIAS_SHARE):
+        notes.append(f"up to {float(judged_alias.max()):.1e} of a mode's energy in the highest "
                      "sampled harmonics: increase the resolution (aliasing)")
-    return harmonics[best], shares, notes
+    return harmonics[best], shares, notes, alias
 
 
 def _multiplier_notes(mu: np.ndarray, harmonics: np.ndarray, shares: np.ndarray
                       ) -> list[str]:
     notes = []
+    # Only resolved multipliers are judged: the rest are round-off near 0,
+    # of random angle and spacing.
+    ok = resolved(mu)
     # The logarithm's branch cut: a multiplier in the direction of -1 is a
     # frequency of Omega/2 (mod Omega), where a conjugate pair may fold onto
     # the same principal frequency and the harmonic split is even.
-    near = np.abs(np.angle(mu)) > math.pi - _NEAR_PI
+    near = ok & (np.abs(np.angle(mu)) > math.pi - _NEAR_PI)
     if np.any(near):
         notes.append("multiplier near the negative real axis (as -1: frequency Omega/2 mod "
                      "Omega): branch and harmonic ambiguous")
     scale = np.maximum(np.abs(mu), 1.0)
     gap = np.abs(mu[:, None] - mu[None, :]) / scale[:, None]
     np.fill_diagonal(gap, np.inf)
+    gap[~ok, :] = np.inf
+    gap[:, ~ok] = np.inf
     # A repeated multiplier is harmless when its modes share one clean harmonic
     # (the collective and differential lag of identical blades); it is not when
     # it joins exponents a multiple of Omega apart, which the eigen-solver may
@@ -355,11 +261,15 @@ def _multiplier_notes(mu: np.ndarray, harmonics: np.ndarray, shares: np.ndarray
                          f"{_CLUSTER_TOL:g}) of different harmonics: eigenvectors mixed, "
                          "frequencies unreliable")
             break
+    if np.any(mu == 0):
+        notes.append(f"{int(np.sum(mu == 0))} multiplier(s) underflowed to 0 (modes damped by "
+                     "more than 708 / T 1/s): their exponents are that bound, not a value")
     span = float(np.min(np.abs(mu)) / np.max(np.abs(mu)))
     if span < _SPAN:
         # Phi(T) is known to round-off relative to its largest entries, so a
         # multiplier this much smaller has few correct digits.
-        notes.append(f"multipliers span {-math.log10(span):.0f} decades: the exponents of the "
+        decades = f"{-math.log10(span):.0f}" if span > 0 else "more than 300"
+        notes.append(f"multipliers span {decades} decades: the exponents of the "
                      "most damped modes are inaccurate (the least damped are not)")
     return notes
 
@@ -370,41 +280,66 @@ def _order(lam: np.ndarray) -> np.ndarray:
 
 def _resolve(phi: np.ndarray, period: float, frame_transform: System | None,
              t0: float, w: np.ndarray | None, vectorized: bool
-             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[str]]:
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[str],
+                        np.ndarray]:
     """Multipliers, principal and resolved exponents from Phi sampled over a period."""
     m = phi.shape[0] - 1
     n = phi.shape[1]
     mu, vec = np.linalg.eig(phi[-1])
-    if np.any(mu == 0):
-        raise ArithmeticError("a multiplier is exactly 0: the period is not resolved")
-    lam0 = np.log(mu.astype(complex)) / period
+    if np.all(mu == 0):
+        raise ArithmeticError("every multiplier is exactly 0: the period is not resolved")
+    ok = resolved(mu)
+    # A multiplier that underflowed to 0 (a mode damped by more than 700 / T)
+    # gets the floor of the floating-point range: its exponent only says "at
+    # least this damped", and its periodic part (noise) is not analysed.
+    lam0 = np.log(np.where(mu == 0, np.finfo(float).tiny, mu).astype(complex)) / period
     times = period * np.arange(m) / m
-    p = np.einsum("jab,bm->jam", phi[:-1], vec) * np.exp(-np.outer(times, lam0))[:, None, :]
+    # matmul, not einsum: BLAS for the (steps, n, n) x (n, n) products.
+    factor = np.where(ok[None, :], np.exp(-np.outer(times, np.where(ok, lam0, 0.0))), 0.0)
+    p = np.matmul(phi[:-1], vec) * factor[:, None, :]
     if frame_transform is not None:
         r = (np.asarray(frame_transform(t0 + times), dtype=float) if vectorized
              else np.array([np.asarray(frame_transform(t0 + t), dtype=float) for t in times]))
         if r.ndim != 3 or r.shape[2] != n:
             raise ValueError(f"frame_transform must return (n', {n}) matrices")
-        p = np.einsum("jab,jbm->jam", r, p)
+        p = np.matmul(r, p)
     ww = _weights(w, p.shape[1])
     coef = np.fft.fft(p, axis=0) / m
     harm = np.fft.fftfreq(m, d=1.0 / m).astype(int)
-    k, shares, notes = _dominant(coef, harm, ww)
+    k, shares, notes, alias = _dominant(coef, harm, ww, ok)
     lam = lam0 + 1j * k * (2.0 * math.pi / period)
-    return mu, lam0, lam, k, shares, notes
+    return mu, lam0, lam, k, shares, notes, alias
+
+
+def resolved(mu: np.ndarray) -> np.ndarray:
+    """Mask of the multipliers a monodromy matrix resolves: |mu| >= 1e-10 max |mu|.
+
+    Phi(T) is known to round-off relative to its largest entries, so a
+    multiplier below that (a mode damped by more than 23 / T [1/s] relative to
+    the least damped one) is noise: its exponent says only that the mode is at
+    least that damped. Convergence is judged on the resolved ones.
+    """
+    a = np.abs(np.asarray(mu))
+    return a >= _SPAN * float(np.max(a)) if a.size else np.zeros(0, dtype=bool)
 
 
 def _match_change(lam_a: np.ndarray, lam_b: np.ndarray, period: float) -> float:
-    """Largest |Delta lambda| [1/s] between two exponent sets (matched on multipliers)."""
-    mu_a, mu_b = np.exp(lam_a * period), np.exp(lam_b * period)
+    """Largest |Delta lambda| [1/s] of the resolved exponents of a, matched on multipliers."""
+    return multiplier_change(np.exp(lam_a * period), np.exp(lam_b * period), period)
+
+
+def multiplier_change(mu_a: np.ndarray, mu_b: np.ndarray, period: float) -> float:
+    """Largest exponent change [1/s] of the resolved multipliers of a, matched nearest first."""
     used: set[int] = set()
     worst = 0.0
-    for i in np.argsort(-np.abs(mu_a)):
+    order = np.argsort(-np.abs(mu_a))
+    for i in order[resolved(mu_a)[order]]:
         d = np.abs(mu_b - mu_a[i])
         d[list(used)] = np.inf
         j = int(np.argmin(d))
         used.add(j)
-        worst = max(worst, float(abs(np.log(mu_b[j] / mu_a[i]))) / period)
+        with np.errstate(divide="ignore"):  # matched to an underflowed 0: infinite change
+            worst = max(worst, float(abs(np.log(mu_b[j] / mu_a[i]))) / period)
     return worst
 
 
@@ -435,8 +370,9 @@ def floquet(system: System, period: float, *, method: str = "magnus6", n_steps: 
         (n',) non-negative energy weight per component in the analysed frame
         (default 1): e.g. masses on the positions, 0 on the velocities.
     check : bool
-        Repeat with twice the steps (magnus6) or rtol / 100 (dop853) and
-        report the change; the refined answer is returned.
+        Repeat with twice the steps (magnus6, cf4) or rtol / 100 (dop853) and
+        report the change of the resolved exponents (:func:`resolved`); the
+        refined answer is returned.
     tol_per_s : float
         Largest exponent change [1/s] accepted as converged.
 
@@ -451,66 +387,28 @@ def floquet(system: System, period: float, *, method: str = "magnus6", n_steps: 
     change = math.nan
     notes: list[str] = []
     if check:
-        fine_steps, fine_rtol = (2 * n_steps, rtol) if method == "magnus6" else \
-            (n_steps, rtol / 100.0)
+        fine_steps, fine_rtol = (n_steps, rtol / 100.0) if method == "dop853" else \
+            (2 * n_steps, rtol)
         fine = monodromy(system, period, method=method, n_steps=fine_steps, rtol=fine_rtol,
                          vectorized=vectorized, t0=t0)
         mu_c = np.linalg.eigvals(phi[-1]).astype(complex)
         mu_f = np.linalg.eigvals(fine[-1]).astype(complex)
-        change = _match_change(np.log(mu_c) / period, np.log(mu_f) / period, period)
+        change = multiplier_change(mu_c, mu_f, period)
         phi = fine
         n_steps = fine_steps
         if not change <= tol_per_s:
             notes.append(f"not converged: exponents changed by {change:.2e} 1/s on refinement "
                          f"(tolerance {tol_per_s:.0e})")
     with one_blas_thread():
-        mu, lam0, lam, k, shares, h_notes = _resolve(phi, period, frame_transform, t0, weights,
-                                                  vectorized)
+        mu, lam0, lam, k, shares, h_notes, alias = _resolve(phi, period, frame_transform, t0,
+                                                         weights, vectorized)
     notes += _multiplier_notes(mu, k, shares) + h_notes
     order = _order(lam)
     return FloquetResult(period=float(period), multipliers=mu[order], eigenvalues=lam[order],
                          principal=lam0[order], harmonics=k[order],
                          harmonic_shares=shares[order], method=method,
                          resolution=int(n_steps), change_per_s=change, frame=frame,
-                         notes=tuple(notes))
-
-
-def fourier_interpolant(samples: np.ndarray, period: float, t0: float = 0.0) -> System:
-    """Trigonometric interpolant of a periodic matrix sampled at equal intervals.
-
-    For A(t) known only as linearisations along the periodic orbit: the
-    callable is exact at the samples and spectrally accurate between them
-    for a smooth A. It accepts a scalar or an array of times (``vectorized``).
-
-    Parameters
-    ----------
-    samples : numpy.ndarray
-        (m, n, n) A at t0 + j T / m, j = 0 .. m - 1 [1/s].
-    period : float
-        T [s].
-    t0 : float
-        Time of the first sample [s].
-    """
-    a = np.asarray(samples, dtype=float)
-    m = a.shape[0]
-    if a.ndim != 3 or m < 3:
-        raise ValueError("samples must be (m >= 3, n, n)")
-    coef = np.fft.fft(a, axis=0) / m
-    harm = np.fft.fftfreq(m, d=1.0 / m)
-    if m % 2 == 0:
-        # Split the Nyquist term evenly between +m/2 and -m/2 so the
-        # interpolant of a real A is real.
-        coef = np.concatenate([coef, coef[m // 2: m // 2 + 1] / 2.0])
-        coef[m // 2] /= 2.0
-        harm = np.concatenate([harm, [m / 2]])
-    w = 2.0 * math.pi / period
-
-    def a_of_t(t: Any) -> np.ndarray:
-        tt = np.atleast_1d(np.asarray(t, dtype=float)) - t0
-        out = np.einsum("tk,kab->tab", np.exp(1j * w * np.outer(tt, harm)), coef).real
-        return out if np.ndim(t) else out[0]
-
-    return a_of_t
+                         notes=tuple(notes), alias_shares=alias[order])
 
 
 def hill(system: System, period: float, *, n_harmonics: int = 20,
