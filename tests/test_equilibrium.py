@@ -50,3 +50,26 @@ def test_spin_up_ends_in_the_newton_equilibrium():
 def test_non_convergence_is_an_error(blade_model):
     with pytest.raises(EquilibriumError, match="did not converge"):
         equilibrium(blade_model, 6.0, max_iter=1, tol=1e-14)
+
+
+def test_an_rk4_model_has_the_same_equilibrium(tmp_path):
+    """A simulation's model runs RK4, which mjd_inverseFD refuses: ``rotorsim simulate
+    --start equilibrium`` on an elastic hinged rotor stopped with a MuJoCo FatalError.
+    The equilibrium does not depend on the integrator (regression test)."""
+    from pathlib import Path
+
+    from rotorsim.cases import load_case
+    from rotorsim.sim.simulate import simulate
+
+    # Newton's Jacobian (mjd_inverseFD) is needed on this one; 4 bodies keep it quick.
+    case = str(Path(__file__).parent / "cases" / "elastic-failed-damper.toml")
+    rotor = load_case(case, overrides=["blade.n_bodies=4"])
+    model = build_model(rotor)
+    ref = equilibrium(model, 4.0)
+    model.opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
+    eq = equilibrium(model, 4.0)
+    assert model.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4  # the caller's is kept
+    np.testing.assert_allclose(eq.qpos, ref.qpos, rtol=0, atol=1e-12)
+    res = simulate(rotor, 4.0, 0.02, start="equilibrium", hold_s=0.0,
+                   out=tmp_path / "run.mcap")
+    assert res.status == "ok" and (tmp_path / "run.mcap").stat().st_size > 0

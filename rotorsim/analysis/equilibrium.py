@@ -9,6 +9,7 @@ found directly by Newton's method on the inverse-dynamics residual
 
 from __future__ import annotations
 
+import copy
 import math
 import warnings
 from collections.abc import Callable
@@ -163,6 +164,11 @@ def equilibrium(
     nv = model.nv
     if model.nq != nv:
         raise ValueError("rotorsim models have only hinge and slide joints (nq == nv)")
+    if model.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4:
+        # mjd_inverseFD refuses RK4 (a simulation's model); the equilibrium
+        # does not depend on the integrator, so a copy with Euler solves it.
+        model = copy.copy(model)
+        model.opt.integrator = mujoco.mjtIntegrator.mjINT_EULER
     drive = drive_dof(model)
     keep = np.array([i for i in range(nv) if i != drive], dtype=int)
     omega = 2.0 * math.pi * speed_hz
