@@ -574,3 +574,18 @@ def test_fe_takes_blade_dofs_like_the_chain(case, speed_hz):
     assert lag1(fe_full) < lag1(fe_cut) * (1 - 5e-4)
     assert all(lab.shares.get("axial", 0.0) == 0.0 and lab.shares.get("torsion", 0.0) == 0.0
                for lab in fe_cut.labels)
+
+
+def test_fe_refuses_a_rotor_on_a_fixed_frame_support(capsys):
+    """The FE has no support: it answered for the rotor on a rigid shaft, under the
+    supported rotor's name and without a word (regression test)."""
+    from rotorsim.cli import main
+
+    rotor = load_case("hammond-1974")
+    with pytest.raises(ValueError, match=r"fixed-frame support \(\[support\]\).*--method mbs"):
+        fe_modes(rotor, 3.0)
+    assert main(["modes", "hammond-1974", "--speed", "3", "--method", "fe"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "does not model" in err
+    # Without the support it is the rotor on a rigid shaft, and that is solved.
+    assert fe_modes(dataclasses.replace(rotor, support=None), 3.0).eigenvalues.size > 0

@@ -121,6 +121,12 @@ def _check_args(rotor: RotorSpec, speed_hz: float, n_elements: int, n_modes: int
     for name, value in (("n_elements", n_elements), ("n_modes", n_modes)):
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
             raise ValueError(f"{name} must be an integer >= 1, got {value!r}")
+    if rotor.support is not None:
+        # Solving without it would answer for another rotor (blades on a
+        # rigid shaft) under this one's name.
+        raise ValueError(f"{rotor.name} stands on a fixed-frame support ([support]), which the "
+                         "FE reference does not model: use the MuJoCo model (--method mbs), "
+                         "or remove the support to analyse the rotor on a rigid shaft")
     return speed
 
 
@@ -262,7 +268,8 @@ def fe_modes(rotor: RotorSpec, speed_hz: float, *, n_elements: int = 32,
     ------
     ValueError
         For a bad ``rotor``, ``speed_hz``, ``n_elements``, ``n_modes`` or
-        option, or ``shear="timoshenko"`` on a blade without G*A.
+        option, ``shear="timoshenko"`` on a blade without G*A, or a rotor on
+        a fixed-frame support (not modelled).
     """
     speed = _check_args(rotor, speed_hz, n_elements, n_modes)
     opts = FeOptions(axial_force=axial_force, shear=shear, kappa=kappa,
