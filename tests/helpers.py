@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import contextlib
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+
+import numpy as np
 
 from rotorsim.common.modes import Modes
 
@@ -35,3 +37,16 @@ def counted_fe_products() -> Iterator[list[int]]:
         yield count
     finally:
         fe_solve.spla.LinearOperator = operator
+
+
+def mathieu_system(delta: float, eps: float, damping: float = 0.0
+                   ) -> Callable[[np.ndarray], np.ndarray]:
+    """x'' + c x' + (delta + eps cos t) x = 0 as a vectorized A(t) [1/s], period 2 pi."""
+    def a(t):  # noqa: ANN001, ANN202
+        t = np.asarray(t, dtype=float)
+        out = np.zeros(t.shape + (2, 2))
+        out[..., 0, 1] = 1.0
+        out[..., 1, 0] = -(delta + eps * np.cos(t))
+        out[..., 1, 1] = -damping
+        return out
+    return a

@@ -25,18 +25,13 @@ from rotorsim.analysis.stability import stability
 from rotorsim.build import build_model
 from rotorsim.cases import load_case
 from rotorsim.common import floquet as fq
+from tests.helpers import mathieu_system
 
 CASE = Path(__file__).parent / "cases" / "elastic-two-blade-support.toml"
 T = 2.0 * math.pi
 
 
-def _mathieu(t, delta=0.6, eps=0.8, c=0.05):
-    t = np.asarray(t, dtype=float)
-    out = np.zeros(t.shape + (2, 2))
-    out[..., 0, 1] = 1.0
-    out[..., 1, 0] = -(delta + eps * np.cos(t))
-    out[..., 1, 1] = -c
-    return out
+_mathieu = mathieu_system(0.6, 0.8, 0.05)
 
 
 def _stiff(t):

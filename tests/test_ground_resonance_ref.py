@@ -41,6 +41,7 @@ from rotorsim.common.search import bisect_change, golden_max
 from rotorsim.reference import coleman_feingold as cf
 from rotorsim.reference import deutsch
 from rotorsim.reference.coleman import coalescence_band_discriminant, whirl_eigenvalues
+from tests.helpers import mathieu_system
 
 
 def _match(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
@@ -121,16 +122,6 @@ def test_multiblade_matrices_at_five_azimuths_agree_with_the_closed_form():
 # --------------------------------------------------------------------- Floquet
 
 
-def _mathieu(delta: float, eps: float, damping: float = 0.0):
-    """x'' + c x' + (delta + eps cos t) x = 0 as a vectorized A(t), period 2 pi."""
-    def a(t):
-        t = np.asarray(t, dtype=float)
-        out = np.zeros(t.shape + (2, 2))
-        out[..., 0, 1] = 1.0
-        out[..., 1, 0] = -(delta + eps * np.cos(t))
-        out[..., 1, 1] = -damping
-        return out
-    return a
 
 
 def test_constant_system_exponents_are_its_eigenvalues_with_resolved_frequency():
@@ -146,7 +137,7 @@ def test_constant_system_exponents_are_its_eigenvalues_with_resolved_frequency()
 
 
 def test_magnus_is_sixth_order_and_agrees_with_dop853_and_hill():
-    sys_ = _mathieu(0.6, 0.8, 0.05)
+    sys_ = mathieu_system(0.6, 0.8, 0.05)
     ref = monodromy(sys_, 2 * math.pi, method="dop853", rtol=1e-13, n_steps=8)[-1]
     err = [np.max(np.abs(monodromy(sys_, 2 * math.pi, n_steps=k, vectorized=True)[-1] - ref))
            for k in (16, 32)]
@@ -171,7 +162,7 @@ def test_mathieu_stability_chart_against_scipy(q):
     eps = q / 2
 
     def growth(delta: float) -> float:
-        return floquet(_mathieu(delta, eps), 2 * math.pi, vectorized=True,
+        return floquet(mathieu_system(delta, eps), 2 * math.pi, vectorized=True,
                        check=False).max_growth_rate
 
     for m in (1, 2):
@@ -191,22 +182,22 @@ def test_mathieu_stability_chart_against_scipy(q):
             assert 0.5 * (lo + hi) == pytest.approx(edge, abs=1e-10)  # measured 3e-13
     # On a tongue edge the multipliers meet at -1 (m = 1): the result says it is not sure.
     edge = scipy.special.mathieu_a(1, q) / 4
-    res = floquet(_mathieu(edge, eps), 2 * math.pi, vectorized=True)
+    res = floquet(mathieu_system(edge, eps), 2 * math.pi, vectorized=True)
     assert not res.sure and any("-1" in note for note in res.notes)
 
 
 def test_floquet_says_when_not_converged_and_rejects_bad_input():
-    res = floquet(_mathieu(0.6, 3.0, 0.1), 2 * math.pi, vectorized=True, n_steps=4)
+    res = floquet(mathieu_system(0.6, 3.0, 0.1), 2 * math.pi, vectorized=True, n_steps=4)
     assert not res.sure and any("not converged" in note for note in res.notes)
     for bad in (0.0, -1.0, math.inf, math.nan):
         with pytest.raises(ValueError, match="period"):
-            floquet(_mathieu(0.6, 0.3), bad)
+            floquet(mathieu_system(0.6, 0.3), bad)
     with pytest.raises(ValueError, match="method"):
-        floquet(_mathieu(0.6, 0.3), 1.0, method="euler")
+        floquet(mathieu_system(0.6, 0.3), 1.0, method="euler")
 
 
 def test_fourier_interpolant_of_samples():
-    sys_ = _mathieu(0.6, 0.8, 0.05)
+    sys_ = mathieu_system(0.6, 0.8, 0.05)
     samples = sys_(2 * math.pi * np.arange(16) / 16)
     interp = fourier_interpolant(samples, 2 * math.pi)
     t = np.linspace(0, 7, 11)

@@ -65,6 +65,7 @@ from rotorsim.common.floquet import (
     monodromy,
     multiplier_change,
     resolved,
+    resolved_floor,
     stiffness_index,
 )
 from rotorsim.errors import AnalysisError
@@ -197,16 +198,16 @@ def _warn_aliases(samples: np.ndarray, fl: Any, period: float, warnings: list[st
     """Say so when modes are faster than the sampling of the periodic parts resolves.
 
     The frequencies come from the dominant harmonic of each periodic part,
-    sampled at the steps: a mode faster than half the sampling rate shows up
-    folded, anywhere in the band, and the top-quarter energy test does not
-    see it. Its growth rate is unaffected. The mean of A tells how many such
-    modes there are (those damped beyond resolution excepted).
+    sampled at the steps, and only harmonics below a quarter of the samples
+    are listed (:data:`ALIASED_SHARE`). A mode faster than half the sampling
+    rate shows up folded, anywhere in the band, and the top-quarter energy
+    test does not see it; its growth rate is unaffected. The mean of A tells
+    how many modes are beyond the listed band (those damped beyond
+    resolution excepted).
     """
-    # Listed are harmonics below a quarter of the samples (ALIASED_SHARE).
     limit = 2.0 * math.pi * (fl.resolution // 4) / period  # rad/s
     lam = np.linalg.eigvals(np.asarray(samples).mean(axis=0))
-    floor = math.log(1e-10) / period + float(np.max(fl.eigenvalues.real))
-    sel = (lam.imag > limit) & (lam.real > floor)
+    sel = (lam.imag > limit) & (lam.real > resolved_floor(fl.multipliers, period))
     if np.any(sel):
         top = float(np.max(lam.imag[sel]))
         # The refinement check doubles the default 4 M steps: 2 M harmonics listed.
@@ -382,16 +383,15 @@ def _floquet_modes(ps: PeriodicSetup, choice: AnalysisChoice, reason: str, n_mod
     try:
         fl = floquet(a_of_t, period, method=method, n_steps=steps, vectorized=True,
                      frame_transform=_frame_map(ps, frame), frame=frame or "mujoco",
-                     weights=w, check=check)
+                     weights=w, check=check, keep_transition=True)
     except ArithmeticError as exc:
         raise _failed(ps, exc) from None
     warnings += list(fl.notes)
     keep = resolved(fl.multipliers)
     if not np.all(keep):
-        floor = math.log(1e-10 * float(np.max(np.abs(fl.multipliers)))) / period
         warnings.append(f"{int(np.sum(~keep))} exponent(s) not resolved and not listed: "
                         "multipliers below 1e-10 of the largest, i.e. modes with growth "
-                        f"rates below {floor:.3g} 1/s")
+                        f"rates below {resolved_floor(fl.multipliers, period):.3g} 1/s")
     _warn_aliases(samples, fl, period, warnings, n_samples)
     fast = keep & (fl.alias_shares > ALIASED_SHARE)
     if np.any(fast):
@@ -418,8 +418,8 @@ def _floquet_modes(ps: PeriodicSetup, choice: AnalysisChoice, reason: str, n_mod
                             f"by {change:.2e} 1/s from {n_samples // 2} to {n_samples} samples "
                             f"(tolerance {SAMPLES_TOL:.0e}); give more samples")
     # The periodic parts for the other frame and the labels: the same monodromy
-    # (same steps), eigenvectors matched to the exponents by their multipliers.
-    phi = monodromy(a_of_t, period, method=method, n_steps=fl.resolution, vectorized=True)
+    # (the one floquet kept), eigenvectors matched to the exponents by their multipliers.
+    phi = fl.transition
     mu, vec = np.linalg.eig(phi[-1])
     lam = fl.eigenvalues
     osc, real = _keep(lam, n_modes, keep)

@@ -78,6 +78,7 @@ __all__ = [
     "monodromy",
     "multiplier_change",
     "resolved",
+    "resolved_floor",
     "stiffness_index",
 ]
 
@@ -131,6 +132,9 @@ class FloquetResult(EigenvalueViews):
         (n,) energy share of each mode in the top quarter of the sampled
         harmonics [-]: near 1, the mode is faster than the sampling resolves
         and its frequency is aliased (None for ``hill``).
+    transition : numpy.ndarray or None
+        (resolution + 1, n, n) Phi(t_j) at the steps, the last the monodromy
+        matrix, when :func:`floquet` was asked to keep it; else None.
     """
 
     period: float
@@ -145,6 +149,7 @@ class FloquetResult(EigenvalueViews):
     frame: str = ""
     notes: tuple[str, ...] = field(default=())
     alias_shares: np.ndarray | None = None
+    transition: np.ndarray | None = field(default=None, repr=False)
 
     __hash__ = None  # type: ignore[assignment]  # holds arrays
 
@@ -155,6 +160,13 @@ class FloquetResult(EigenvalueViews):
             a = np.array(getattr(self, name), copy=True)
             a.setflags(write=False)
             object.__setattr__(self, name, a)
+        for name in ("alias_shares", "transition"):
+            a = getattr(self, name)
+            if a is not None:
+                # The transition matrices are large: read-only, not copied.
+                a = np.asarray(a)
+                a.setflags(write=False)
+                object.__setattr__(self, name, a)
         object.__setattr__(self, "notes", tuple(self.notes))
 
     @property
@@ -323,6 +335,11 @@ def resolved(mu: np.ndarray) -> np.ndarray:
     return a >= _SPAN * float(np.max(a)) if a.size else np.zeros(0, dtype=bool)
 
 
+def resolved_floor(mu: np.ndarray, period: float) -> float:
+    """Growth rate [1/s] below which exponents are not resolved (:func:`resolved`)."""
+    return math.log(_SPAN * float(np.max(np.abs(np.asarray(mu))))) / period
+
+
 def _match_change(lam_a: np.ndarray, lam_b: np.ndarray, period: float) -> float:
     """Largest |Delta lambda| [1/s] of the resolved exponents of a, matched on multipliers."""
     return multiplier_change(np.exp(lam_a * period), np.exp(lam_b * period), period)
@@ -347,7 +364,7 @@ def floquet(system: System, period: float, *, method: str = "magnus6", n_steps: 
             rtol: float = 1e-11, vectorized: bool = False, t0: float = 0.0,
             frame_transform: System | None = None, frame: str = "",
             weights: np.ndarray | None = None, check: bool = True,
-            tol_per_s: float = 1e-7) -> FloquetResult:
+            tol_per_s: float = 1e-7, keep_transition: bool = False) -> FloquetResult:
     """Floquet multipliers and exponents of x' = A(t) x, frequencies by dominant harmonic.
 
     Parameters
@@ -375,6 +392,9 @@ def floquet(system: System, period: float, *, method: str = "magnus6", n_steps: 
         refined answer is returned.
     tol_per_s : float
         Largest exponent change [1/s] accepted as converged.
+    keep_transition : bool
+        Keep Phi(t_j) in :attr:`FloquetResult.transition` (for the periodic
+        parts of eigenvectors, without integrating again).
 
     Returns
     -------
@@ -408,7 +428,8 @@ def floquet(system: System, period: float, *, method: str = "magnus6", n_steps: 
                          principal=lam0[order], harmonics=k[order],
                          harmonic_shares=shares[order], method=method,
                          resolution=int(n_steps), change_per_s=change, frame=frame,
-                         notes=tuple(notes), alias_shares=alias[order])
+                         notes=tuple(notes), alias_shares=alias[order],
+                         transition=phi if keep_transition else None)
 
 
 def hill(system: System, period: float, *, n_harmonics: int = 20,
