@@ -99,3 +99,22 @@ def _run(argv):
         return main(argv)
     except SystemExit as exc:
         return exc.code
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["modes", "princeton-blade", "--speed", "1", "--bodies", "0"], "--bodies must be at least 1"),
+    (["modes", "princeton-blade"], "required: --speed"),
+    (["modes", "hammond-1974-failed-damper", "--speed", "4", "--samples", "4"],
+     "--samples must be at least 8, got '4'"),
+    (["modes", "princeton-blade", "--speed", "-1"], "--speed must be non-negative"),
+    (["nonsense"], "invalid choice: 'nonsense'")])
+def test_bad_arguments_are_one_line(argv, needle, capsys):
+    """argparse printed its usage over several lines before the error (regression test)."""
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("rotorsim: error: ") and needle in err[0], err
+
+
+def test_help_still_prints_the_usage(capsys):
+    assert main(["modes", "--help"]) == 0
+    assert "usage: rotorsim modes" in capsys.readouterr().out

@@ -289,7 +289,7 @@ def test_cli_unresolvable_period_is_one_line(capsys):
     assert main(["stability", "hammond-1974-failed-damper", "--range", "3:4", "--samples", "4",
                  "--quiet"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "at least 8 azimuth samples" in err[0]
+    assert len(err) == 1 and "--samples must be at least 8, got '4'" in err[0]
 
 
 def test_rotor_without_support_still_rotating():

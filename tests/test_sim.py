@@ -296,8 +296,11 @@ def test_cli_errors_are_one_line(tmp_path, monkeypatch, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 2 and all(line.startswith("rotorsim: error:") for line in err)
     assert "not a rotorsim log" in err[0] and "unknown case" in err[1]
-    with pytest.raises(SystemExit):
-        _cli(["simulate", "rotor4-soft", "--speed", "5", "--duration", "-1"], monkeypatch)
+    # argparse's own errors: the same one line and status (they raised SystemExit before).
+    assert _cli(["simulate", "rotor4-soft", "--speed", "5", "--duration", "-1"],
+                monkeypatch) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("rotorsim: error:") and "--duration" in err[0]
 
 
 def test_plot_and_video(unstable, tmp_path, monkeypatch):

@@ -19,7 +19,7 @@ import re
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -357,8 +357,16 @@ def cmd_stability(args: argparse.Namespace) -> int:
     return 0
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with the project's one-line errors (its subcommand parsers inherit it)."""
+
+    def error(self, message: str) -> NoReturn:
+        # One line, as for every other bad input: the usage is one --help away.
+        self.exit(2, f"rotorsim: error: {message} (see '{self.prog} --help')\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="rotorsim",
         description="Structural dynamics of helicopter rotors on MuJoCo.",
         epilog="CASE is a built-in case name (see 'rotorsim cases') or a rotor TOML file.",
@@ -509,9 +517,13 @@ def _stdout_to_devnull() -> None:
 
 def _run(argv: Sequence[str] | None) -> int:
     parser = build_parser()
-    args = parser.parse_args(_dash_values(parser, list(sys.argv[1:] if argv is None else argv)))
-    if getattr(args, "speed", None) is not None and args.speed < 0:
-        parser.error(f"--speed must be non-negative, got {args.speed}")
+    try:
+        args = parser.parse_args(_dash_values(parser, list(sys.argv[1:] if argv is None
+                                                           else argv)))
+        if getattr(args, "speed", None) is not None and args.speed < 0:
+            parser.error(f"--speed must be non-negative, got {args.speed}")
+    except SystemExit as exc:  # argparse: --help (0) or bad arguments (2, one line)
+        return 0 if exc.code is None else int(exc.code)
     try:
         return int(args.func(args) or 0)
     except BrokenPipeError:

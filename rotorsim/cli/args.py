@@ -42,15 +42,15 @@ def number(name: str, *, sign: str = "any") -> Callable[[str], float]:
     return parse
 
 
-def count(name: str) -> Callable[[str], int]:
-    """argparse type: an integer of at least 1."""
+def count(name: str, minimum: int = 1) -> Callable[[str], int]:
+    """argparse type: an integer of at least ``minimum``."""
     def parse(text: str) -> int:
         try:
             v = int(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{name} must be an integer, got {text!r}") from None
-        if v < 1:
-            raise argparse.ArgumentTypeError(f"{name} must be at least 1, got {text!r}")
+        if v < minimum:
+            raise argparse.ArgumentTypeError(f"{name} must be at least {minimum}, got {text!r}")
         return v
 
     return parse

@@ -27,7 +27,8 @@ def add_analysis_options(p: argparse.ArgumentParser, *, frame: bool = False) -> 
     """``--analysis`` and ``--samples`` (and ``--frame`` for fans)."""
     p.add_argument("--analysis", choices=ANALYSIS_CHOICES, default="auto",
                    help="rotor on a support: the linear analysis (default auto: measured)")
-    p.add_argument("--samples", type=count("--samples"), default=None, metavar="M",
+    # 8: rotorsim.analysis.periodic_setup.MIN_SAMPLES (not imported: it loads MuJoCo).
+    p.add_argument("--samples", type=count("--samples", 8), default=None, metavar="M",
                    help="Floquet: azimuth samples per revolution (default 24, at least 8)")
     if frame:
         p.add_argument("--frame", choices=("rotating", "fixed"), default=None,
