@@ -36,7 +36,7 @@ from rotorsim.cli import main
 from rotorsim.common.labels import label_modes
 from rotorsim.plotting.pose import blade_frames, blade_points, mode_qpos
 from rotorsim.sim import replay, simulate
-from rotorsim.sim.perturb import Perturbation, lag_offsets
+from rotorsim.sim.perturb import Perturbation, lag_offsets, prepare_kick, resolve
 from rotorsim.sim.replay import fit_growth
 from rotorsim.sim.video import render_frames
 from rotorsim.spec import RotorSpec
@@ -132,8 +132,9 @@ def test_hinged_rigid_simulate_replay_round_trip(tmp_path):
     rr = replay(path)
     assert rr.rotor == rotor and rr.run["start"] == "equilibrium" and rr.spinup_end_s == 0.0
     np.testing.assert_array_equal(rr.qpos, res.qpos)
-    # No hub: no hub fit, and the note says why rather than "no peaks".
-    assert not rr.fit.ok and "no compliant hub" in rr.fit.note
+    # No hub: the fit is on the perturbed blade's lag tip deflection (there was
+    # none, and the note said so, before the auto perturbation).
+    assert rr.fit_signal == "blade0/tip_lag" and rr.fit.ok
     lag = rr.joint("blade0/hinge/lag")
     i0 = int(np.searchsorted(rr.time, 0.5 + 1e-9))
     # Turned on the hinge by the whole angle (one sample, 20 ms, after the kick).
@@ -145,6 +146,12 @@ def test_hinged_rigid_simulate_replay_round_trip(tmp_path):
     m = mbs_modes(rotor, 4.0, n_modes=2)
     g = fit_growth(rr.time, np.abs(lag), (1.0, 10.5), bin_s=1.0)
     assert g.rate_per_s == pytest.approx(m.growth_rates_per_s[0], rel=0.01)  # 1e-4 measured
+    # ... and replay's own fit, of the tip (second half after the kick), says the same
+    # (9.3e-4 measured), drawn where the plot shows what was fitted.
+    assert rr.growth_rate_per_s == pytest.approx(m.growth_rates_per_s[0], rel=0.01)
+    fig, axs = rr.plot()
+    assert axs[0].get_ylabel() == "blade 0 tip lag [mm]"
+    fig.savefig(tmp_path / "p.png")
     t, x = rr.time[i0:], lag[i0:]
     up = t[1:][np.diff(np.sign(x)) > 0]
     assert 1.0 / np.mean(np.diff(up)) == pytest.approx(m.frequencies_hz[0], rel=0.01)
@@ -162,7 +169,20 @@ def test_hinged_blade_cli_simulate_and_replay(tmp_path, capsys):
     assert json.loads(capsys.readouterr().out)["status"] == "ok"
     assert main(["replay", str(log), "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["growth_rate_per_s"] is None and "no compliant hub" in out["fit_reason"]
+    # 1.3 s after the kick: its second half (0.65 s, six bins) holds one sign
+    # change of the 1.14 Hz lag where the fit needs one per bin; it fitted
+    # +0.05 1/s on this decaying swing before the check (regression test).
+    assert out["fit_signal"] == "blade0/tip_lag" and out["growth_rate_per_s"] is None
+    assert "too slow for the window" in out["fit_reason"]
+    # A flap-only hinged blade on a rigid hub: nothing that a fit could take.
+    flap = tmp_path / "f.mcap"
+    assert main(["simulate", HINGED, "--speed", "4", "--duration", "1.0", "--start",
+                 "equilibrium", "--hold", "0.2", "--out", str(flap), "--quiet", "--json",
+                 "--set", "blade.hinge.dofs=['flap']", "--set", "blade.hinge.lag_damping=0"]) == 0
+    assert json.loads(capsys.readouterr().out)["perturb"] == "none"
+    assert main(["replay", str(flap), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["growth_rate_per_s"] is None and "no lag DOF" in out["fit_reason"]
 
 
 # ------------------------------------------------------------ lag perturbation
@@ -182,6 +202,37 @@ def test_lag_perturbation_turns_the_hinge_or_the_chain():
                                          "blade.hinge.dofs=['flap']"])
     with pytest.raises(ValueError, match="no lag DOF"):
         lag_offsets(stiff, ["drive", "blade0/hinge/flap"], Perturbation.parse("lag:0:0.1"))
+
+
+def test_auto_perturbation_follows_the_hub():
+    """``auto`` (the default): the hub impulse where the hub moves, else blade 0 in lag."""
+    hub = ["drive", "hub/x", "blade0/seg00/lag"]
+    assert resolve(Perturbation.parse("auto"), hub, 2) == Perturbation()
+    cantilever = ["drive", "blade0/seg00/flap", "blade0/seg00/lag"]
+    assert str(resolve(Perturbation.parse("auto"), cantilever, -1)) == "lag:0:0.01"
+    assert str(resolve(Perturbation.parse("auto"), ["drive", "blade0/hinge/flap"], -1)) == "none"
+    explicit = Perturbation.parse("hub:2")
+    assert resolve(explicit, cantilever, -1) is explicit  # refused later, with the way out
+    with pytest.raises(ValueError, match="use --perturb lag:BLADE:RAD"):
+        prepare_kick(explicit, load_case(TAPERED), cantilever, -1, 10, 1e-4)
+
+
+def test_cantilevered_blade_simulates_by_default(tmp_path, capsys):
+    """A blade on a rigid hub: the default perturbation was a hub impulse, which such
+    a rotor refused ("no compliant hub and no support"), so 'rotorsim simulate CASE'
+    failed on every cantilevered fixture (regression test)."""
+    log = tmp_path / "t.mcap"
+    assert main(["simulate", TAPERED, "--speed", "2", "--duration", "0.7", "--bodies", "4",
+                 "--start", "equilibrium", "--hold", "0.3", "--out", str(log), "--quiet",
+                 "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["status"] == "ok" and out["perturb"] == "lag:0:0.01"
+    rr = replay(log)
+    assert rr.run["perturb"] == "lag:0:0.01"
+    lag = rr.joint("blade0/seg00/lag")
+    i0 = int(np.searchsorted(rr.time, 0.3 + 1e-9))
+    # Turned by the (L - x_i)-weighted share of 0.01 rad, the root joint the most.
+    assert abs(lag[:i0]).max() < 1e-9 < abs(lag[i0:]).max()
 
 
 # ------------------------------------------------------------ blades that differ

@@ -55,7 +55,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     assert disc is not None and lin is not None
     summary = {"status": res.status, "reason": res.reason, "log": str(out), "steps": res.steps,
                "dt_s": res.dt, "integrator": res.integrator, "samples": int(res.time.size),
-               "end_time_s": float(res.time[-1]), "wall_s": res.wall_s,
+               "end_time_s": float(res.time[-1]), "perturb": res.perturb,
+               "perturb_time_s": res.perturb_time_s, "wall_s": res.wall_s,
                "sim_s_per_wall_s": res.sim_per_wall, "discretisation": disc.to_dict(),
                **lin.to_dict()}
     if args.json:
@@ -172,8 +173,9 @@ def register(sub: Any) -> None:
     p.add_argument("--hold", type=number("--hold", sign="non-negative"), default=0.5,
                    metavar="S",
                    help="hold at speed before the perturbation [s] (default 0.5)")
-    p.add_argument("--perturb", default="hub:10", metavar="P",
-                   help="none | hub:IMPULSE_Ns[:DIRECTION_deg] | lag:BLADE:RAD (default hub:10)")
+    p.add_argument("--perturb", default="auto", metavar="P",
+                   help="auto | none | hub:IMPULSE_Ns[:DIRECTION_deg] | lag:BLADE:RAD "
+                        "(default auto: hub:10 where the hub moves, else lag:0:0.01)")
     p.add_argument("--dt", type=number("--dt", sign="positive"), metavar="S",
                    help="time step [s] (default 0.5 / omega_max, see docs/simulation.md)")
     p.add_argument("--integrator", choices=["rk4", "euler", "implicit", "implicitfast"],

@@ -23,8 +23,30 @@ def _two_axes(ax: Any) -> tuple[Any, list[Any]]:
     return ax.figure, [ax]
 
 
+def _fitted(result: Any, t: np.ndarray) -> tuple[np.ndarray, str, str, float]:
+    """The top panel's magnitude [m], legend, axis label and floor: what the fit is of.
+
+    The hub's in-plane displacement; for a rotor fitted on a blade
+    (``fit_signal`` ``"blade{K}/tip_lag"``, no hub motion) blade K's lag tip
+    deflection from its value before the perturbation, as the fit takes it.
+    The floor (a fraction of the largest value) keeps the magnitude's zeros,
+    where the lag swings through, from stretching the log scale.
+    """
+    signal = getattr(result, "fit_signal", "hub") or ""
+    if signal.endswith("/tip_lag"):
+        k = int(signal.split("/")[0].removeprefix("blade"))
+        lag = np.asarray(result.tip)[:, k, 1]
+        i = max(int(np.searchsorted(t, result.perturb_time_s)) - 1, 0)
+        return (np.abs(lag - lag[i]), f"blade {k} |tip lag - before|",
+                f"blade {k} tip lag [mm]", 1e-3)
+    return (np.hypot(result.hub[:, 0], result.hub[:, 1]), "hub |(x, y)|",
+            "hub displacement [mm]", 1e-6)
+
+
 def plot_time(result: Any, ax: Any = None) -> tuple[Any, Any]:
     """Hub displacement (log scale, with the fitted envelope) and blade tip lag vs time.
+
+    A rotor whose hub does not move shows the fitted blade's lag magnitude on top.
 
     Parameters
     ----------
@@ -42,10 +64,10 @@ def plot_time(result: Any, ax: Any = None) -> tuple[Any, Any]:
     """
     fig, axs = _two_axes(ax)
     t = np.asarray(result.time)
-    r = np.hypot(result.hub[:, 0], result.hub[:, 1])
+    r, label, ylabel, floor = _fitted(result, t)
     a = axs[0]
     pos = r > 0
-    a.semilogy(t[pos], 1e3 * r[pos], lw=0.8, color="tab:blue", label="hub |(x, y)|")
+    a.semilogy(t[pos], 1e3 * r[pos], lw=0.8, color="tab:blue", label=label)
     a.axvline(result.perturb_time_s, color="grey", ls=":", lw=1, label="perturbation")
     fit = getattr(result, "fit", None)
     if fit is not None and np.isfinite(fit.rate_per_s):
@@ -57,8 +79,8 @@ def plot_time(result: Any, ax: Any = None) -> tuple[Any, Any]:
         a.plot(fit.peak_times, 1e3 * fit.peak_amplitudes, "o", ms=3, color="tab:orange")
     after = r[(t >= result.perturb_time_s) & pos]
     if after.size:  # before the perturbation r is round-off (~1e-15 m): keep it off-scale
-        a.set_ylim(bottom=1e3 * 0.3 * max(after.min(), 1e-6 * after.max()))
-    a.set_ylabel("hub displacement [mm]")
+        a.set_ylim(bottom=1e3 * 0.3 * max(after.min(), floor * after.max()))
+    a.set_ylabel(ylabel)
     a.set_title(f"{getattr(getattr(result, 'rotor', None), 'name', getattr(result, 'case', ''))}"
                 f" at n = {result.speed_hz:g} Hz ({getattr(result, 'status', '')})")
     a.legend(fontsize="small", loc="lower right")

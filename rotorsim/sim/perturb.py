@@ -8,6 +8,9 @@ take (a hub impulse without a compliant hub or a support, a lag deflection
 without lag joints or of a blade that does not exist). A blade on a lag
 hinge is deflected on its hinge. On a rotor with a support and no compliant
 hub the hub impulse acts on the rotor body, which rides on the support.
+``auto`` (the default) is the hub impulse where the hub moves and a lag
+deflection of blade 0 where it does not (a blade cantilevered to a rigid
+hub), made concrete by :func:`resolve` once the model is known.
 """
 
 from __future__ import annotations
@@ -22,17 +25,23 @@ from rotorsim.build.discretise import plan_blade
 from rotorsim.build.names import parse_dof
 from rotorsim.spec import RotorSpec
 
-__all__ = ["PULSE_S", "Kick", "Perturbation", "lag_offsets", "prepare_kick"]
+__all__ = ["AUTO_LAG_RAD", "PULSE_S", "Kick", "Perturbation", "lag_offsets", "prepare_kick",
+           "resolve"]
 
 #: Default duration of the hub force pulse [s].
 PULSE_S = 0.01
+
+#: Lag deflection [rad] that ``auto`` gives blade 0 of a rotor whose hub does not move.
+AUTO_LAG_RAD = 0.01
 
 
 @dataclass(frozen=True)
 class Perturbation:
     """The disturbance applied at t_p = spinup_s + hold_s.
 
-    Text form (``--perturb``): ``none``; ``hub:J[:DEG]`` -- a force pulse of
+    Text form (``--perturb``): ``auto`` -- ``hub:10`` where the hub moves (a
+    compliant hub or a support), else ``lag:0:0.01`` (see :func:`resolve`);
+    ``none``; ``hub:J[:DEG]`` -- a force pulse of
     impulse J [N s] on the hub node (without a compliant hub: on the rotor
     body carried by the support), in the fixed-frame direction DEG
     [degrees from x, default 0], lasting ``pulse_s`` (10 ms); ``lag:K:RAD``
@@ -45,7 +54,7 @@ class Perturbation:
     Attributes
     ----------
     kind : str
-        ``"none"``, ``"hub"`` or ``"lag"``.
+        ``"none"``, ``"hub"``, ``"lag"`` or ``"auto"``.
     impulse_ns : float
         Hub impulse J [N s].
     direction_deg : float
@@ -68,10 +77,12 @@ class Perturbation:
 
     @classmethod
     def parse(cls, text: str) -> Perturbation:
-        """Parse ``none``, ``hub:J[:DEG]`` or ``lag:K:RAD``; ValueError otherwise."""
+        """Parse ``auto``, ``none``, ``hub:J[:DEG]`` or ``lag:K:RAD``; ValueError otherwise."""
         parts = [p.strip() for p in str(text).strip().split(":")]
         kind = parts[0].lower()
         try:
+            if kind == "auto" and len(parts) == 1:
+                return cls(kind="auto")
             if kind == "none" and len(parts) == 1:
                 return cls(kind="none", impulse_ns=0.0)
             if kind == "hub" and len(parts) in (2, 3):
@@ -87,8 +98,8 @@ class Perturbation:
                 return cls(kind="lag", impulse_ns=0.0, blade=int(parts[1]), angle_rad=angle)
         except ValueError:
             pass
-        raise ValueError(f"bad perturbation {text!r}: use none, hub:IMPULSE_Ns[:DIRECTION_deg] "
-                         "or lag:BLADE:RAD")
+        raise ValueError(f"bad perturbation {text!r}: use auto, none, "
+                         "hub:IMPULSE_Ns[:DIRECTION_deg] or lag:BLADE:RAD")
 
     @classmethod
     def of(cls, perturb: str | Perturbation) -> Perturbation:
@@ -100,7 +111,7 @@ class Perturbation:
             return f"hub:{self.impulse_ns!r}:{self.direction_deg!r}"
         if self.kind == "lag":
             return f"lag:{self.blade}:{self.angle_rad!r}"
-        return "none"
+        return "auto" if self.kind == "auto" else "none"
 
     def pulse_steps(self, dt: float) -> int:
         """Steps of the hub force pulse at time step ``dt`` [s] (at least one)."""
@@ -206,6 +217,45 @@ def lag_offsets(rotor: RotorSpec, names: list[str], p: Perturbation
     return list(zip([i for i, _, _ in lag], weights.tolist(), strict=True))
 
 
+def _has_lag(names: list[str], blade: int) -> bool:
+    """Whether blade ``blade`` has a lag hinge or lag joints (names in qpos order)."""
+    for n in names:
+        try:
+            d = parse_dof(n)
+        except ValueError:
+            continue
+        if d.blade == blade and d.kind == "lag":
+            return True
+    return False
+
+
+def resolve(p: Perturbation, names: list[str], hub_body: int) -> Perturbation:
+    """``p``, with ``auto`` made concrete for a model.
+
+    ``auto`` is the default hub impulse (``hub:10``) where the hub moves; on a
+    rotor whose hub does not (blades cantilevered or hinged to a rigid hub) a
+    hub impulse has nothing to act on, so it is a lag deflection of blade 0 by
+    :data:`AUTO_LAG_RAD`, or ``none`` where that blade has no lag DOF.
+
+    Parameters
+    ----------
+    p : Perturbation
+        The perturbation asked for.
+    names : list of str
+        Joint names in qpos order.
+    hub_body : int
+        MuJoCo id of the body a hub impulse acts on, -1 when neither a
+        compliant hub nor a support moves.
+    """
+    if p.kind != "auto":
+        return p
+    if hub_body >= 0:
+        return Perturbation()
+    if _has_lag(names, 0):
+        return Perturbation(kind="lag", impulse_ns=0.0, blade=0, angle_rad=AUTO_LAG_RAD)
+    return Perturbation(kind="none", impulse_ns=0.0)
+
+
 def prepare_kick(p: Perturbation, rotor: RotorSpec, names: list[str], hub_body: int,
                  step: int, dt: float) -> Kick:
     """The :class:`Kick` of ``p`` applied at ``step`` with time step ``dt`` [s].
@@ -232,13 +282,14 @@ def prepare_kick(p: Perturbation, rotor: RotorSpec, names: list[str], hub_body: 
         For a hub impulse without a compliant hub or a support, or a lag deflection the
         blades cannot take (see :func:`lag_offsets`).
     """
+    p = resolve(p, names, hub_body)
     n_pulse = p.pulse_steps(dt)
     force: tuple[float, float, float] = (0.0, 0.0, 0.0)
     lag: tuple[tuple[int, float], ...] = ()
     if p.kind == "hub":
         if hub_body < 0:
             raise ValueError("perturbation hub:...: the rotor has no compliant hub and no "
-                             "support")
+                             "support (use --perturb lag:BLADE:RAD, auto or none)")
         # J / (steps * dt) rather than J / pulse_s: the impulse is exact
         # whatever the rounding of the pulse to whole steps.
         f = p.impulse_ns / (n_pulse * dt)

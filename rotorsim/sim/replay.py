@@ -10,7 +10,10 @@ linear least squares against the peak times; the slope is the growth rate
 [1/s], exp(intercept) the envelope. A rotor with a support (``[support]``)
 is fitted on the support's in-plane motion instead, read from the
 ``/rotorsim/support`` channel: r(t) = sqrt(x^2 + y^2) of the support joints
-in the fixed frame (:attr:`ReplayResult.fit_signal` says which).
+in the fixed frame (:attr:`ReplayResult.fit_signal` says which). A rotor
+whose hub does not move (blades cantilevered or hinged to a rigid hub) is
+fitted on the lag tip deflection of the perturbed blade (blade 0 unless the
+perturbation names another), taken from its value at the perturbation.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from rotorsim.build.names import parse_dof
 from rotorsim.sim.lineargrowth import LinearGrowth
 from rotorsim.sim.log import LogData, read_log
 from rotorsim.sim.video import find_ffmpeg, iter_frames, render_frames, write_video
@@ -33,6 +37,8 @@ from rotorsim.spec_toml import loads_toml
 
 __all__ = ["DEFAULT_BIN_S", "GrowthFit", "ReplayResult", "fit_growth", "fit_signal", "replay"]
 
+#: The blade signal a rotor without hub motion is fitted on (``blade{K}/tip_lag``).
+TIP_LAG = "tip_lag"
 #: Default bin width [s] for the envelope peaks.
 DEFAULT_BIN_S = 0.5
 #: Fewest bins a window is cut into (a short window gets shorter bins).
@@ -193,10 +199,12 @@ class ReplayResult(TrajectoryViews):
         (time [s], kind, text).
     fit : GrowthFit
         Growth fit of the in-plane support displacement (a rotor with a
-        support) or of the hub's; none (NaN rate, a ``note`` saying why)
-        for a rotor with neither a support nor a compliant hub.
+        support), of the hub's, or of a blade's lag tip deflection (neither
+        moves); none (NaN rate, a ``note`` saying why) for a rotor with
+        neither and no lag DOF on that blade.
     fit_signal : str
-        What was fitted: ``"support"``, ``"hub"``, or ``""`` (nothing moves).
+        What was fitted: ``"support"``, ``"hub"``, ``"blade{K}/tip_lag"``,
+        or ``""`` (nothing that moves).
     """
 
     path: Path
@@ -224,7 +232,7 @@ class ReplayResult(TrajectoryViews):
 
     @property
     def growth_rate_per_s(self) -> float:
-        """Fitted growth rate of the support (or hub) motion [1/s]."""
+        """Fitted growth rate of the :attr:`fit_signal` motion [1/s]."""
         return self.fit.rate_per_s
 
     @property
@@ -260,9 +268,10 @@ class ReplayResult(TrajectoryViews):
         ValueError
             For a window outside the log's time span.
         """
-        amplitude = self.support_radius if self.fit_signal == "support" else self.hub_radius
+        amplitude, signed = _amplitude(self.fit_signal, self.time, self.perturb_time_s,
+                                       self.support_radius, self.hub_radius, self.tip_lag)
         return _fit(self.time, amplitude, window, bin_s, self.perturb_time_s,
-                    self.truncated, bool(self.fit_signal))
+                    self.truncated, bool(self.fit_signal), signed)
 
     def fit_warnings(self) -> list[str]:
         """Why the fitted rate may not be the rotor's growth (one line each; may be empty).
@@ -391,39 +400,93 @@ def _span_check(time: np.ndarray, window: tuple[float, float]) -> None:
                          f"{lo:.4g} .. {hi:.4g} s")
 
 
-def fit_signal(joint_names: tuple[str, ...]) -> str:
-    """What a replay fits: ``"support"`` (in-plane support joints), ``"hub"``, or ``""``."""
+def fit_signal(joint_names: tuple[str, ...], perturb: str = "") -> str:
+    """What a replay fits: ``"support"``, ``"hub"``, ``"blade{K}/tip_lag"`` or ``""``.
+
+    The support where it has in-plane joints, else the hub where it moves;
+    else the lag tip deflection of blade K, the blade a ``lag:K:RAD``
+    perturbation deflected (blade 0 for any other), where it has a lag DOF.
+    """
     if any(n in ("support/x", "support/y") for n in joint_names):
         return "support"
     if any(n.startswith(("hub/", "support/")) for n in joint_names):
         return "hub"
+    parts = perturb.split(":")
+    blade = int(parts[1]) if parts[0] == "lag" and len(parts) == 3 else 0
+    for n in joint_names:
+        try:
+            d = parse_dof(n)
+        except ValueError:
+            continue
+        if d.blade == blade and d.kind == "lag":
+            return f"blade{blade}/{TIP_LAG}"
     return ""
 
 
+def _amplitude(signal: str, time: np.ndarray, perturb_time_s: float, support_radius: np.ndarray,
+               hub_radius: np.ndarray, tip_lag: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """The fitted amplitude (n,) [m] of ``signal`` (see :func:`fit_signal`), and the
+    signed deflection it is the magnitude of (None for the hub and support radii,
+    which a whirl keeps from oscillating)."""
+    if signal == "support":
+        return support_radius, None
+    if signal.endswith(f"/{TIP_LAG}"):
+        lag = tip_lag[:, int(signal.split("/")[0].removeprefix("blade"))]
+        # About the deflection held before the perturbation: the blade's static
+        # lag at speed (a mass-centre offset bends it) is not a vibration.
+        i = max(int(np.searchsorted(time, perturb_time_s)) - 1, 0)
+        return np.abs(lag - lag[i]), lag - lag[i]
+    return hub_radius, None
+
+
+def _too_slow(fit: GrowthFit, time: np.ndarray, signed: np.ndarray | None) -> GrowthFit:
+    """``fit``, or none where ``signed`` oscillates too slowly for its bins.
+
+    A bin shorter than half the oscillation's period may hold no peak of the
+    magnitude, only the rise or fall of one swing, and the line through those
+    is no growth rate (a 0.65 s window on a 1.1 Hz lag decay fitted +0.05
+    1/s). Each bin needs half a period: one sign change. A deflection that
+    does not change sign in the window (an overdamped creep) is its own
+    envelope and is kept.
+    """
+    if signed is None or not fit.ok:
+        return fit
+    t0, t1 = fit.window_s
+    x = signed[(time >= t0) & (time <= t1)]
+    changes = int(np.count_nonzero(np.diff(np.sign(x[x != 0])) != 0))
+    n_bins = int(round((t1 - t0) / fit.bin_s))
+    if 0 < changes < n_bins:
+        return GrowthFit.none(fit.window_s, f"the fit window {t0:.4g} .. {t1:.4g} s holds "
+                              f"{changes} sign change(s) of the lag, fewer than its {n_bins} "
+                              "bins: the oscillation is too slow for the window; simulate "
+                              "longer or give a longer window")
+    return fit
+
+
 def _fit(time: np.ndarray, amplitude: np.ndarray, window: tuple[float, float] | None,
-         bin_s: float, perturb_time_s: float, truncated: bool, hub: bool = True) -> GrowthFit:
+         bin_s: float, perturb_time_s: float, truncated: bool, moves: bool = True,
+         signed: np.ndarray | None = None) -> GrowthFit:
     """:func:`fit_growth` over ``window``, checked against the span, or the default window.
 
-    ``hub``: the model's hub moves (a compliant hub or a support); without
-    either there is no motion to fit, and the fit says so rather than that
-    it found no peaks.
+    ``moves``: :func:`fit_signal` found something to fit; without it the fit
+    says why rather than that it found no peaks. ``signed``: see :func:`_too_slow`.
     """
-    if not hub:
+    if not moves:
         if window is not None:
             _span_check(time, window)
         return GrowthFit.none(window or default_window(time, perturb_time_s),
-                              "the rotor has no compliant hub and no support, so there is no "
-                              "hub motion to fit (the blades' tip_lag and joint histories are "
-                              "in the log)")
+                              "the rotor has no compliant hub and no support, and the blade "
+                              "has no lag DOF, so there is no hub or lag motion to fit (the "
+                              "joint histories are in the log)")
     if window is not None:
         _span_check(time, window)
-        return fit_growth(time, amplitude, window, bin_s)
+        return _too_slow(fit_growth(time, amplitude, window, bin_s), time, signed)
     default = default_window(time, perturb_time_s)
     if time[-1] <= perturb_time_s:
         cut = "is truncated: it " if truncated else ""
         return GrowthFit.none(default, f"the log {cut}ends at {float(time[-1]):.4g} s, before "
                                        f"the perturbation at {perturb_time_s:.4g} s")
-    return fit_growth(time, amplitude, default, bin_s)
+    return _too_slow(fit_growth(time, amplitude, default, bin_s), time, signed)
 
 
 def default_window(time: np.ndarray, perturb_time_s: float) -> tuple[float, float]:
@@ -487,15 +550,13 @@ def replay(path: str | Path, *, window: tuple[float, float] | None = None,
         model.opt.integrator = INTEGRATORS[integrator][0]
     if data.time.size == 0:
         raise ValueError(f"{data.path}: the log holds no samples")
-    signal = fit_signal(data.joint_names)
-    if signal == "support":
-        # The support channel's own numbers: what a reader of the log sees.
-        x, y = (data.support[:, data.support_axes.index(a)] if a in data.support_axes
-                else np.zeros(data.time.size) for a in ("x", "y"))
-        amplitude = np.hypot(x, y)
-    else:
-        amplitude = np.hypot(data.hub[:, 0], data.hub[:, 1])
-    fit = _fit(data.time, amplitude, window, bin_s, t_p, data.truncated, bool(signal))
+    signal = fit_signal(data.joint_names, run.get("perturb", ""))
+    # The support channel's own numbers: what a reader of the log sees.
+    x, y = (data.support[:, data.support_axes.index(a)] if a in data.support_axes
+            else np.zeros(data.time.size) for a in ("x", "y"))
+    amplitude, signed = _amplitude(signal, data.time, t_p, np.hypot(x, y),
+                                   np.hypot(data.hub[:, 0], data.hub[:, 1]), data.tip[:, :, 1])
+    fit = _fit(data.time, amplitude, window, bin_s, t_p, data.truncated, bool(signal), signed)
     at_speed = [t for t, kind, _ in data.events if kind == "at_speed"]
     spinup_end = at_speed[0] if at_speed else float(run.get("spinup_s", 0.0))
     status = data.result.get("status", "unknown")

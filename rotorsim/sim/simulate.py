@@ -45,7 +45,7 @@ from rotorsim.sim.discretisation import SIM_MODELS, SimDiscretisation, sim_discr
 from rotorsim.sim.lineargrowth import LinearGrowth, linear_growth, skipped
 from rotorsim.sim.log import DEFAULT_CHUNK_SIZE, LOG_FORMAT, LogWriter
 from rotorsim.sim.logschema import scene_entities
-from rotorsim.sim.perturb import Kick, Perturbation, prepare_kick
+from rotorsim.sim.perturb import Kick, Perturbation, prepare_kick, resolve
 from rotorsim.sim.probe import Probe, spinup_hint
 from rotorsim.sim.views import TrajectoryViews
 from rotorsim.spec import RotorSpec
@@ -487,7 +487,7 @@ def simulate(
     *,
     spinup_s: float = 5.0,
     hold_s: float = 0.5,
-    perturb: str | Perturbation = "hub:10",
+    perturb: str | Perturbation = "auto",
     dt: float | None = None,
     integrator: str = "rk4",
     log_every: int | None = None,
@@ -518,7 +518,7 @@ def simulate(
     hold_s : float
         Time at speed before the perturbation [s].
     perturb : str or Perturbation
-        See :class:`Perturbation` (default ``"hub:10"``: 10 N s along x).
+        See :class:`Perturbation` (default ``"auto"``: ``hub:10`` where the hub moves).
     dt : float, optional
         Time step [s]; default ``sim_timestep(rotor)`` = 0.5 / omega_max,
         1.0 / omega_max for a reduced chain integrated by RK4.
@@ -580,8 +580,8 @@ def simulate(
     mjm = mujoco.MjModel.from_xml_string(xml)
     mjm.opt.timestep, mjm.opt.integrator = plan.dt, plan.mj_integrator
     probe = Probe(mjm, rotor)
-    kick = prepare_kick(plan.perturbation, rotor, probe.names, probe.node, plan.n_pert,
-                        plan.dt)
+    plan = replace(plan, perturbation=resolve(plan.perturbation, probe.names, probe.node))
+    kick = prepare_kick(plan.perturbation, rotor, probe.names, probe.node, plan.n_pert, plan.dt)
     # Before the log opens: a speed without an equilibrium leaves no file.
     eq = equilibrium(mjm, plan.speed_hz) if plan.start == "equilibrium" else None
     # Compiled afresh from the same MJCF: the analysis never touches the run's model.
