@@ -12,7 +12,7 @@ import time
 from collections.abc import Callable
 from typing import TextIO
 
-__all__ = ["ProgressBar", "progress_bar"]
+__all__ = ["ProgressBar", "progress_bar", "time_bar"]
 
 #: Width of the bar in characters.
 WIDTH = 30
@@ -99,3 +99,26 @@ def progress_bar(total: int, label: str = "") -> Callable[[int], None]:
             bar.update(done)
 
     return update
+
+
+def time_bar(total_s: float, enabled: bool = True) -> ProgressBar:
+    """A time simulation's bar: simulated time [s] against the run's length, and the rate.
+
+    Both times to the ms: the length is whole steps (0.999988 s for a 1 s
+    run), and "t = 1.000 / 0.999988 s" read as a run cut short.
+
+    Parameters
+    ----------
+    total_s : float
+        Simulated length of the run [s].
+    enabled : bool
+        False: draw nothing.
+    """
+
+    def describe(t: float, total: float, elapsed_s: float) -> str:
+        frac = min(t / total, 1.0) if total > 0 else 1.0
+        rate = t / elapsed_s if elapsed_s > 0 else 0.0
+        return f"{100 * frac:5.1f}%  t = {t:.3f} / {total:.3f} s  {rate:.3g} sim-s/s "
+
+    # At most five redraws a second: one per sample costs more than a small model's sample.
+    return ProgressBar(total_s, describe=describe, min_interval_s=0.2, enabled=enabled)

@@ -217,6 +217,16 @@ def test_auto_perturbation_follows_the_hub():
         prepare_kick(explicit, load_case(TAPERED), cantilever, -1, 10, 1e-4)
 
 
+def test_progress_shows_the_run_length_as_its_end(capsys):
+    """The bar ended "t = 1.000 / 0.999988 s": whole steps of 9.9e-5 s make the
+    length 0.999988 s, printed with %g (regression test)."""
+    res = simulate(load_case(TAPERED).with_bodies(4), 2.0, 1.0, start="equilibrium",
+                   hold_s=0.3, progress=True, linear=False)
+    assert res.status == "ok" and res.steps * res.dt != 1.0
+    last = capsys.readouterr().err.rstrip().split("\r")[-1]
+    assert "100.0%  t = 1.000 / 1.000 s" in last, last
+
+
 def test_cantilevered_blade_simulates_by_default(tmp_path, capsys):
     """A blade on a rigid hub: the default perturbation was a hub impulse, which such
     a rotor refused ("no compliant hub and no support"), so 'rotorsim simulate CASE'

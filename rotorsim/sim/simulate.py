@@ -40,7 +40,7 @@ from rotorsim.analysis.equilibrium import equilibrium
 from rotorsim.build import fingerprint, omega_max_estimate, sim_timestep, to_xml
 from rotorsim.build.rotor import Rotor, RotorLike, spec_of
 from rotorsim.build.sources import load_model
-from rotorsim.progress import ProgressBar
+from rotorsim.progress import ProgressBar, time_bar
 from rotorsim.sim.discretisation import SIM_MODELS, SimDiscretisation, sim_discretisation
 from rotorsim.sim.lineargrowth import LinearGrowth, linear_growth, skipped
 from rotorsim.sim.log import DEFAULT_CHUNK_SIZE, LOG_FORMAT, LogWriter
@@ -288,15 +288,7 @@ def _run_metadata(rotor: RotorSpec, plan: _Plan, model: mujoco.MjModel,
 
 def _progress(plan: _Plan, enabled: bool) -> ProgressBar:
     """The run's bar: simulated time [s] against the run's length, and the rate."""
-
-    def describe(t: float, total: float, elapsed_s: float) -> str:
-        frac = min(t / total, 1.0) if total > 0 else 1.0
-        rate = t / elapsed_s if elapsed_s > 0 else 0.0
-        return f"{100 * frac:5.1f}%  t = {t:.3f} / {total:g} s  {rate:.3g} sim-s/s "
-
-    # At most five redraws a second: one per sample costs more than a small model's sample.
-    return ProgressBar(plan.n_total * plan.dt, describe=describe, min_interval_s=0.2,
-                       enabled=enabled)
+    return time_bar(plan.n_total * plan.dt, enabled)
 
 
 class _Run:
