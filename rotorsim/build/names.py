@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import functools
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 __all__ = [
@@ -53,6 +54,7 @@ __all__ = [
     "blade_prefix",
     "hinge_joint",
     "hub_joint",
+    "lag_joints",
     "parse_dof",
     "segment_body",
     "segment_joint",
@@ -160,3 +162,20 @@ def parse_dof(name: str) -> DofName:
     if m:
         return DofName("support", axis=m.group(1))
     raise ValueError(f"joint name {name!r} is not in rotorsim's naming scheme")
+
+
+def lag_joints(names: Sequence[str], blade: int) -> list[tuple[int, str, bool]]:
+    """(index, name, is_hinge) of blade ``blade``'s lag joints among ``names``.
+
+    The lag hinge (``blade{k}/hinge/lag``) and the chain's lag joints, in the
+    order of ``names`` (e.g. qpos order); names outside the scheme are skipped.
+    """
+    out = []
+    for i, n in enumerate(names):
+        try:
+            d = parse_dof(n)
+        except ValueError:
+            continue
+        if d.blade == blade and d.kind == "lag":
+            out.append((i, n, d.hinge))
+    return out

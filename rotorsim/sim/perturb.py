@@ -22,7 +22,7 @@ import mujoco
 import numpy as np
 
 from rotorsim.build.discretise import plan_blade
-from rotorsim.build.names import parse_dof
+from rotorsim.build.names import lag_joints
 from rotorsim.spec import RotorSpec
 
 __all__ = ["AUTO_LAG_RAD", "PULSE_S", "Kick", "Perturbation", "lag_offsets", "prepare_kick",
@@ -196,14 +196,7 @@ def lag_offsets(rotor: RotorSpec, names: list[str], p: Perturbation
         raise ValueError(f"perturbation lag:{p.blade}:...: the rotor has blades 0 .. "
                          f"{rotor.n_blades - 1}")
     blade = rotor.blade_at(p.blade)
-    lag = []
-    for i, n in enumerate(names):
-        try:
-            d = parse_dof(n)
-        except ValueError:
-            continue
-        if d.blade == p.blade and d.kind == "lag":
-            lag.append((i, n, d.hinge))
+    lag = lag_joints(names, p.blade)
     hinge = [i for i, _, is_hinge in lag if is_hinge]
     if hinge:
         return [(hinge[0], p.angle_rad)]
@@ -215,18 +208,6 @@ def lag_offsets(rotor: RotorSpec, names: list[str], p: Perturbation
     weights = np.array([blade.length - where[n.split("/", 1)[1]] for _, n, _ in lag])
     weights *= p.angle_rad / weights.sum()
     return list(zip([i for i, _, _ in lag], weights.tolist(), strict=True))
-
-
-def _has_lag(names: list[str], blade: int) -> bool:
-    """Whether blade ``blade`` has a lag hinge or lag joints (names in qpos order)."""
-    for n in names:
-        try:
-            d = parse_dof(n)
-        except ValueError:
-            continue
-        if d.blade == blade and d.kind == "lag":
-            return True
-    return False
 
 
 def resolve(p: Perturbation, names: list[str], hub_body: int) -> Perturbation:
@@ -251,7 +232,7 @@ def resolve(p: Perturbation, names: list[str], hub_body: int) -> Perturbation:
         return p
     if hub_body >= 0:
         return Perturbation()
-    if _has_lag(names, 0):
+    if lag_joints(names, 0):
         return Perturbation(kind="lag", impulse_ns=0.0, blade=0, angle_rad=AUTO_LAG_RAD)
     return Perturbation(kind="none", impulse_ns=0.0)
 

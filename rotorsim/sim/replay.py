@@ -27,7 +27,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from rotorsim.build.names import parse_dof
+from rotorsim.build.names import lag_joints
 from rotorsim.sim.lineargrowth import LinearGrowth
 from rotorsim.sim.log import LogData, read_log
 from rotorsim.sim.video import find_ffmpeg, iter_frames, render_frames, write_video
@@ -413,14 +413,7 @@ def fit_signal(joint_names: tuple[str, ...], perturb: str = "") -> str:
         return "hub"
     parts = perturb.split(":")
     blade = int(parts[1]) if parts[0] == "lag" and len(parts) == 3 else 0
-    for n in joint_names:
-        try:
-            d = parse_dof(n)
-        except ValueError:
-            continue
-        if d.blade == blade and d.kind == "lag":
-            return f"blade{blade}/{TIP_LAG}"
-    return ""
+    return f"blade{blade}/{TIP_LAG}" if lag_joints(joint_names, blade) else ""
 
 
 def _amplitude(signal: str, time: np.ndarray, perturb_time_s: float, support_radius: np.ndarray,
