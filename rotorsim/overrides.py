@@ -18,6 +18,7 @@ import sys
 from collections.abc import Sequence
 from typing import Any
 
+from rotorsim.sections import OPTIONAL_COLUMNS
 from rotorsim.spec import SpecError
 from rotorsim.spec_toml import rotor_from_dict, rotor_to_dict
 from rotorsim.support import SUPPORT_AXES, TRANSLATIONS
@@ -87,6 +88,10 @@ def _layout(data: dict[str, Any]) -> dict[str, Any]:
     blade = known.setdefault("blade", {})
     for key, sub in _OPTIONAL_BLADE_KEYS.items():
         blade[key] = {**sub, **blade.get(key, {})}
+    if isinstance(blade.get("sections"), dict):  # a table (not a CSV file): its optional columns
+        blade["sections"] = {**dict.fromkeys(OPTIONAL_COLUMNS), **blade["sections"]}
+    if "rigid" not in data.get("blade", {}):  # a rigid blade's masses are in [blade.rigid]
+        blade.setdefault("point_masses", None)
     support = known.get("support", {})
     known["support"] = {k: {**v, **support.get(k, {})} if isinstance(v, dict)
                         else support.get(k, v) for k, v in _SUPPORT_KEYS.items()}
@@ -140,7 +145,12 @@ def apply_overrides(data: dict[str, Any], settings: Sequence[str]) -> dict[str, 
             if not isinstance(blades, dict):
                 raise SpecError(f"--set {'.'.join(parts)}: blades is a value, not a table")
             node = blades.setdefault(parts[1], {})
-            ref = {**known["blade"], **{k: v for k, v in out.get("blade", {}).items()}}
+            # The layout's tables merged with what the file (and earlier --set) holds:
+            # a column the file lacks stays settable per blade.
+            ref = {**known["blade"]}
+            for k, v in out.get("blade", {}).items():
+                ref[k] = {**ref[k], **v} if isinstance(v, dict) and isinstance(ref.get(k), dict) \
+                    else v
             start = 2
         for i in range(start, len(parts)):
             part = parts[i]

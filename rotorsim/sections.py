@@ -30,6 +30,7 @@ from rotorsim.spec_checks import SpecError, check_finite, check_positive
 
 __all__ = [
     "HINGE_DOFS",
+    "OPTIONAL_COLUMNS",
     "HingeSpec",
     "PointMass",
     "RigidBlade",
@@ -47,6 +48,8 @@ _REQUIRED = ("mass_per_length", "ea", "ei_flap", "ei_lag", "gj", "rot_inertia_fl
 #: Optional columns: properties that may be negative (twist, cg offset) or
 #: that only draw the blade (chord, thickness), and the shear stiffness.
 _OPTIONAL = ("twist_deg", "cg_offset", "chord", "thickness", "ga")
+#: The optional columns of ``[blade.sections]`` (``--set`` may add one a case lacks).
+OPTIONAL_COLUMNS: tuple[str, ...] = _OPTIONAL
 _SIGNED = ("twist_deg", "cg_offset")
 
 

@@ -263,6 +263,11 @@ class BladeSpec:
             if pms:
                 raise SpecError("blade.point_masses: a rigid blade's point masses belong in "
                                 "its [blade.rigid] mass properties")
+            if "pitch" in self.hinge.dofs and not self.rigid.pitch_inertia > 0:
+                # With nothing to turn, the pitch hinge's mode sat at the builder's
+                # inertia floor: 34 kHz "torsion" on hinged-rigid with a 5e4 N m spring.
+                raise SpecError("blade.rigid.pitch_inertia must be positive on a pitch hinge "
+                                f"(blade.hinge.dofs has 'pitch'), got {self.rigid.pitch_inertia!r}")
             # A rigid blade is one body on its hinges: no chain.
             object.__setattr__(self, "n_bodies", 1)
             object.__setattr__(self, "dofs", ())

@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 import pytest
 import scipy.linalg
+import tomllib
 from scipy import integrate
 
 from rotorsim import load_case, mbs_modes, to_xml
@@ -27,6 +28,7 @@ from rotorsim.build import (
     sim_timestep,
 )
 from rotorsim.build.discretise import compliance, table_span, uniform_section, uniform_span
+from rotorsim.cli import main
 from rotorsim.sections import HingeSpec, PointMass, SectionTable
 from rotorsim.spec import BeamSection, BladeSpec, HubSpec, RotorSpec, SpecError
 
@@ -450,3 +452,60 @@ def test_uniform_blades_keep_their_timestep():
     omega = 2.0 * math.sqrt((s.ea / d) / (s.mass_per_length * d))
     assert sim_timestep(rotor) == pytest.approx(0.5 / omega, rel=1e-15, abs=0)
     assert omega_max_estimate(load_case(CASES / "hinged-rigid.toml")) == HINGE_OMEGA_FLOOR
+
+
+def test_rigid_blade_pitch_hinge_needs_its_inertia(capsys):
+    """A pitch hinge on a rigid blade without pitch_inertia turned only the builder's
+    inertia floor: a 34 kHz "torsion" with a 5e4 N m/rad spring (regression test).
+    Reference: the closed form sqrt(k / I_p) at rest, rtol 1e-7."""
+    pitch = ["blade.hinge.dofs=['flap','lag','pitch']", "blade.hinge.pitch_stiffness=5e4"]
+    with pytest.raises(SpecError, match=r"blade.rigid.pitch_inertia must be positive"):
+        load_case(CASES / "hinged-rigid.toml", overrides=pitch)
+    assert main(["modes", str(CASES / "hinged-rigid.toml"), "--speed", "4",
+                 *(a for s in pitch for a in ("--set", s))]) == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1
+    rotor = load_case(CASES / "hinged-rigid.toml",
+                      overrides=[*pitch, "blade.rigid.pitch_inertia=2"])
+    (f,) = mbs_modes(rotor, 0.0, n_modes=3).frequencies_hz
+    assert f == pytest.approx(math.sqrt(5e4 / 2.0) / (2 * math.pi), rel=1e-7, abs=0)
+
+
+ZERO_ROTARY = ["blade.sections.rot_inertia_flap=[0,0,0,0,0]",
+               "blade.sections.rot_inertia_lag=[0,0,0,0,0]"]
+
+
+def test_table_without_rotary_inertia_builds_in_bending():
+    """A BModes/ElastoDyn-style table (rot_inertia_* = 0) left every chain body without
+    inertia about the blade axis, and MuJoCo refused the model ("mass and inertia of
+    moving bodies must be larger than mjMINVAL"; regression test). Reference: the same
+    chain with the rotary inertia 1e-9 of the table's, which the floor must equal
+    (rtol 1e-9 on the bending frequencies)."""
+    bending = ["blade.dofs=['flap','lag']"]
+    zero = load_case(CASES / "tapered-blade.toml", overrides=[*ZERO_ROTARY, *bending])
+    tiny = load_case(CASES / "tapered-blade.toml", overrides=[
+        *bending, *(f"blade.sections.{c}=[{', '.join(repr(1e-9 * v) for v in vals)}]"
+                    for c, vals in (("rot_inertia_flap", _column("rot_inertia_flap")),
+                                    ("rot_inertia_lag", _column("rot_inertia_lag"))))])
+    for speed in (0.0, 4.0):
+        a = mbs_modes(zero.with_bodies(16), speed, n_modes=8).frequencies_hz
+        b = mbs_modes(tiny.with_bodies(16), speed, n_modes=8).frequencies_hz
+        np.testing.assert_allclose(a, b, rtol=1e-9, atol=0)
+    _steps_cleanly(build_model(zero.with_bodies(16)))
+
+
+def test_torsion_without_rotary_inertia_is_refused(capsys):
+    """With torsion joints the same table's joints turn nothing (a massless DOF)."""
+    with pytest.raises(SpecError, match=r"blade.dofs has torsion but body 'seg00' has no inertia"):
+        build_model(load_case(CASES / "tapered-blade.toml", overrides=ZERO_ROTARY))
+    assert main(["modes", str(CASES / "tapered-blade.toml"), "--speed", "0",
+                 *(a for s in ZERO_ROTARY for a in ("--set", s))]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "rot_inertia_flap + rot_inertia_lag" in err[0], err
+    # A mass centre off the axis gives the joints m e^2 to turn: accepted.
+    build_model(load_case(CASES / "tapered-blade.toml", overrides=[
+        *ZERO_ROTARY, "blade.sections.cg_offset=[0.01,0.01,0.01,0.01,0.01]"]).with_bodies(8))
+
+
+def _column(name):
+    with open(CASES / "tapered-blade.toml", "rb") as f:
+        return tomllib.load(f)["blade"]["sections"][name]

@@ -68,3 +68,28 @@ def test_set_on_modes_json_and_build(capsys, tmp_path):
     xml = tmp_path / "r.xml"
     assert main(["build", "rotor4-soft", "--set", "blade.n_bodies=2", "-o", str(xml)]) == 0
     assert xml.read_text().count("seg01/flap") == 4
+
+
+def test_set_adds_optional_keys_a_case_lacks():
+    """Optional columns of [blade.sections] and [[blade.point_masses]] were refused
+    ("no key 'cg_offset' in blade.sections") on a case that did not state them, and so
+    were they per blade (regression test): they are keys of the format, not of the file.
+    Reference: the same spec written into the TOML by hand."""
+    import tomllib
+
+    from rotorsim.spec_toml import rotor_from_dict
+
+    path = CASES / "tapered-blade.toml"
+    offset = [0.0, 0.002, 0.004, 0.006, 0.008]
+    got = load_case(path, overrides=[f"blade.sections.cg_offset={offset}",
+                                     "blades.0.sections.twist_deg=[0,1,2,3,4]"])
+    with open(path, "rb") as f:
+        data = tomllib.load(f)
+    data["blade"]["sections"]["cg_offset"] = offset
+    data["blades"] = {"0": {"sections": {"twist_deg": [0, 1, 2, 3, 4]}}}
+    assert got == rotor_from_dict(data)
+    wright = load_case(CASES / "wright-beam.toml",
+                       overrides=["blade.point_masses=[{station=1.0, mass=2.0}]"])
+    assert [(p.station, p.mass) for p in wright.blade.point_masses] == [(1.0, 2.0)]
+    with pytest.raises(SpecError, match="no key 'cg_offsett' in blade.sections"):
+        load_case(path, overrides=["blade.sections.cg_offsett=[0,0,0,0,0]"])

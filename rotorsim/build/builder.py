@@ -420,6 +420,8 @@ def _zigzag(k: float, inertia: float, beta: float, damped: bool) -> float:
     ``damped`` the damper beta k too: roots -a +- sqrt(a^2 - omega^2),
     a = 2 beta k / inertia.
     """
+    if not inertia > 0.0:  # a massless joint, which plan_blade refuses by name
+        return math.inf
     omega = 2.0 * math.sqrt(k / inertia)
     a = 2.0 * beta * k / inertia if damped else 0.0
     return a + math.sqrt(a * a - omega * omega) if a > omega else omega

@@ -34,6 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rotorsim.build import names
+from rotorsim.build.inertia import axial_inertia, check_triangle, floored, refuse_massless_torsion
 from rotorsim.sections import PointMass, SectionTable
 from rotorsim.spec import BeamSection, BladeSpec, SpecError
 
@@ -486,15 +487,6 @@ def _hinge_joints(blade: BladeSpec) -> tuple[JointPlan, ...]:
                            h.damping(d)) for d in h.dofs)
 
 
-def _check_triangle(inertial: Inertial, name: str) -> None:
-    """Refuse point-mass inertias that make a body's inertia impossible (MuJoCo would)."""
-    p = np.linalg.eigvalsh(inertial.inertia)
-    if p[0] + p[1] < p[2] * (1.0 - 1e-9):
-        raise SpecError(f"blade.point_masses: body {name!r} gets principal inertias "
-                        f"{p.tolist()} kg m^2, which no rigid body has (A + B < C); check the "
-                        "point masses' inertia")
-
-
 def _merge_coincident(hinges: tuple[JointPlan, ...], joints: tuple[JointPlan, ...]
                       ) -> tuple[tuple[JointPlan, ...], tuple[JointPlan, ...]]:
     """Hinges and first chain joints at the same point (uniform scheme): one joint per axis.
@@ -571,12 +563,20 @@ def plan_blade(blade: BladeSpec) -> BladePlan:
         xp = p.station * blade.length
         j = max(i for i, s in enumerate(starts) if s <= xp + _STATION_TOL * blade.length)
         extra[j].append(_point_inertial(p, xp - starts[j]))
-    bodies = []
+    bodies, axial, largest = [], [], []
     for (name, kind, pos, start, length, joints), pms in zip(raw, extra, strict=True):
         inertial = combine([_span(blade, start, length), *pms])
         if pms:
-            _check_triangle(inertial, name)
+            check_triangle(inertial.inertia, name)
+        if kind != "inboard":
+            axial.append(axial_inertia(inertial.mass, inertial.com, inertial.inertia))
+            largest.append(float(np.linalg.eigvalsh(inertial.inertia)[-1]))
+        inertial = Inertial(inertial.mass, inertial.com, floored(inertial.inertia))
         chord, thick, tw = _drawing(blade, start, length)
         bodies.append(BodyPlan(name, kind, pos, start, length, inertial, joints, chord, thick,
                                tw))
+    pitch = blade.hinge is not None and "pitch" in blade.hinge.dofs
+    moving = [b for b in bodies if b.kind != "inboard"]
+    refuse_massless_torsion(axial, largest, [b.name for b in moving],
+                            [b.kind == "segment" for b in moving], blade.dofs, pitch)
     return BladePlan(tuple(bodies), xh, d)
