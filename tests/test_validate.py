@@ -255,3 +255,28 @@ def test_fast_report_compares_ground_resonance(report):
     from rotorsim.validate.report import report_files
 
     assert "ground_resonance.csv" in report_files(report)
+
+
+def test_fast_report_checks_the_real_rotors(report):
+    """The issue's fixtures and the FEMBS columns (rotorsim/validate/real.py): each row
+    against its independent reference (Wright et al.'s published frequencies, the FE
+    continuum, the hinged blade's closed forms, the paper's FEMBS columns)."""
+    from rotorsim.validate.real import WRIGHT_RAD_S
+    from rotorsim.validate.report import report_files
+
+    r = report.real
+    assert r is not None and r.passed, "\n".join(report.summary())
+    by = {(x.case, x.quantity, x.method): x for x in r.rows}
+    assert [by["wright-beam", f"flap {k} [rad/s]", "fe"].reference for k in (1, 2, 3, 4)] == \
+        list(WRIGHT_RAD_S)
+    assert {x.case for x in r.rows} == {"wright-beam", "tapered-blade", "hinged-rigid",
+                                        "table7 FEMBS", "table9 FEMBS"}
+    # Every checked row is checked, with the issue's tolerances.
+    assert all(x.ok for x in r.rows)
+    assert {x.rtol for x in r.rows if x.case == "hinged-rigid"} == {1e-4}
+    assert {x.rtol for x in r.rows if x.case == "table9 FEMBS"} == {1e-3}
+    # Table 7: 10 of 17 rows to the printed digit, said as such.
+    digits = [x.note for x in r.rows if x.case == "table7 FEMBS"]
+    assert len(digits) == 17 and digits.count("printed digit: yes") == 10
+    assert "10/17 rows to the printed digit" in r.summary()
+    assert "real_rotors.csv" in report_files(report)

@@ -15,8 +15,9 @@ linearised about the stretched state. Then a convergence study of the chain
 (32, 64, 128 bodies) and the gyroscopic resonances of the single blade's fan
 (:mod:`rotorsim.compare.resonance_fe`). Last, ground resonance: the Hammond
 (1974) cases on their fixed-frame support against Coleman and Feingold's
-model and the Deutsch boundary (:mod:`rotorsim.validate.ground`). See
-``docs/validation.md``.
+model and the Deutsch boundary (:mod:`rotorsim.validate.ground`). Then the
+real rotors: the non-uniform and hinged fixtures and the FEMBS columns
+(:mod:`rotorsim.validate.real`). See ``docs/validation.md``.
 
 The package: :mod:`~rotorsim.validate.results` (tolerances and the frozen results),
 :mod:`~rotorsim.validate.checks` (the computations), :mod:`~rotorsim.validate.report`
@@ -31,6 +32,7 @@ from rotorsim.validate.checks import (
     run_validation,
 )
 from rotorsim.validate.ground import GroundResonanceCheck, GroundRow, check_ground_resonance
+from rotorsim.validate.real import RealRotorCheck, RealRow, check_real_rotors
 from rotorsim.validate.report import report_files, write_report
 from rotorsim.validate.results import (
     EXCEPTED,
@@ -65,12 +67,15 @@ __all__ = [
     "ConvergenceCase",
     "GroundResonanceCheck",
     "GroundRow",
+    "RealRotorCheck",
+    "RealRow",
     "RowCheck",
     "Table6Check",
     "Table6RowCheck",
     "TableCheck",
     "ValidationReport",
     "check_ground_resonance",
+    "check_real_rotors",
     "check_table",
     "check_table6",
     "convergence_case",

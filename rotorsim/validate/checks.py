@@ -17,6 +17,7 @@ from rotorsim.blas import one_blas_thread
 from rotorsim.compare.resonance_fe import resonance_rows
 from rotorsim.reference.tables import TABLES, TableRow, match_modes, read_table
 from rotorsim.validate.ground import check_ground_resonance
+from rotorsim.validate.real import check_real_rotors
 from rotorsim.validate.results import (
     EXCEPTED,
     FAN_SPEEDS_HZ,
@@ -229,5 +230,7 @@ def run_validation(*, fast: bool = False, progress: Progress | None = None,
             mbs_res = locate_resonances(mbs_fan, solve=mbs_solve)
         say("ground resonance: Hammond (1974) cases vs Coleman-Feingold and Deutsch")
         ground = check_ground_resonance(fast=fast)
+        say("real rotors: Wright, tapered, hinged blades; the FEMBS columns")
+        real = check_real_rotors(fast=fast)
     return ValidationReport(tuple(tables), t6, conv, resonance_rows(fe_res, mbs_res), fe_res,
-                            mbs_res, fast, time.perf_counter() - t0, fan, ground)
+                            mbs_res, fast, time.perf_counter() - t0, fan, ground, real)

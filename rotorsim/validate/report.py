@@ -19,6 +19,7 @@ from rotorsim.validate.ground import (
     PEAK_RTOL,
     GroundResonanceCheck,
 )
+from rotorsim.validate.real import RealRotorCheck
 from rotorsim.validate.results import (
     FAN_SPEEDS_HZ,
     FE_ATOL_HZ,
@@ -169,6 +170,8 @@ def render_markdown(report: ValidationReport) -> str:
     parts += ["", "![fan](fan_fe.png)", ""]
     if report.ground is not None:
         parts += _ground_markdown(report.ground)
+    if report.real is not None:
+        parts += _real_markdown(report.real)
     return "\n".join(parts)
 
 
@@ -196,6 +199,27 @@ def _ground_markdown(g: GroundResonanceCheck) -> list[str]:
             _md(_GROUND_HEAD, _ground_rows(g)), ""]
 
 
+_REAL_HEAD = ["case", "quantity", "reference", "source", "rotorsim", "method", "error [%]",
+              "tolerance [%]", "check", "note"]
+
+
+def _real_rows(r: RealRotorCheck) -> list[list[str]]:
+    return [[x.case, x.quantity, f"{x.reference:.7g}", x.source, _f(x.value, ".7g"), x.method,
+             _f(None if x.error is None else x.error * 100, "+.4f"),
+             _f(None if x.rtol is None else x.rtol * 100, "g"), _ok(x.ok), x.note]
+            for x in r.rows]
+
+
+def _real_markdown(r: RealRotorCheck) -> list[str]:
+    return ["## Real rotors: the non-uniform and hinged fixtures, the FEMBS columns", "",
+            "Wright et al.'s rotating cantilever (FE and chain), the tapered table with a tip "
+            "mass (chain against the FE continuum, and its order), the rigid hinged blade "
+            "with a lag damper (closed forms), and the paper's FEMBS columns by the FE with "
+            "`FEMBS_OPTIONS`. Table 7's tolerance is what that assumption set reaches; the "
+            "note says which rows match the printed digit (the others need FEMBS's own section "
+            "inputs, `docs/fe-reference.md`).", "", _md(_REAL_HEAD, _real_rows(r)), ""]
+
+
 def _csv(head: list[str], rows: list[list[str]]) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
@@ -213,6 +237,8 @@ def report_files(report: ValidationReport) -> dict[str, str]:
         files[f"{t.name}.csv"] = _csv(_TABLE_HEAD, _table_rows(t))
     if report.ground is not None:
         files["ground_resonance.csv"] = _csv(_GROUND_HEAD, _ground_rows(report.ground))
+    if report.real is not None:
+        files["real_rotors.csv"] = _csv(_REAL_HEAD, _real_rows(report.real))
     files["convergence.csv"] = "".join(
         f"# {c.label}\n" + _csv(_conv_head(c), _conv_rows(c)) for c in report.convergence)
     return files

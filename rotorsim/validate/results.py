@@ -273,6 +273,8 @@ class ValidationReport:
     ground : GroundResonanceCheck or None
         The Hammond cases against Coleman-Feingold and Deutsch
         (:mod:`rotorsim.validate.ground`).
+    real : RealRotorCheck or None
+        The real-rotor fixtures and the FEMBS columns (:mod:`rotorsim.validate.real`).
     """
 
     tables: tuple[TableCheck, ...]
@@ -285,6 +287,7 @@ class ValidationReport:
     wall_s: float
     fan: Any = None
     ground: Any = None
+    real: Any = None
 
     @property
     def passed(self) -> bool:
@@ -292,7 +295,8 @@ class ValidationReport:
         return (all(t.passed for t in self.tables) and self.table6.passed
                 and all(c.passed for c in self.convergence)
                 and all(r.fe_ok and r.mbs_ok is not False for r in self.resonances)
-                and (self.ground is None or self.ground.passed))
+                and (self.ground is None or self.ground.passed)
+                and (self.real is None or self.real.passed))
 
     def summary(self) -> list[str]:
         """One line per part: max errors and pass/fail."""
@@ -329,6 +333,8 @@ class ValidationReport:
                          f"(paper {row.paper.paper}): {ok(row.fe_ok and row.mbs_ok is not False)}")
         if self.ground is not None:
             lines.append(self.ground.summary())
+        if self.real is not None:
+            lines.append(self.real.summary())
         lines.append(f"{'PASS' if self.passed else 'FAIL'} ({'fast, ' if self.fast else ''}"
                      f"{self.wall_s:.0f} s)")
         return lines
