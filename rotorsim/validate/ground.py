@@ -25,6 +25,7 @@ import math
 from dataclasses import dataclass
 
 from rotorsim.common.search import bisect_change, golden_max
+from rotorsim.validate.results import Compared, ComparedRows
 
 __all__ = ["BOUNDARY_RTOL", "EDGE_RTOL", "PEAK_RTOL", "GroundResonanceCheck", "GroundRow",
            "check_ground_resonance"]
@@ -36,7 +37,7 @@ _TOL_HZ = 1e-3  #: bisection tolerance of the MuJoCo band edges [Hz]
 
 
 @dataclass(frozen=True)
-class GroundRow:
+class GroundRow(Compared):
     """One compared quantity.
 
     Attributes
@@ -66,35 +67,22 @@ class GroundRow:
     source: str
 
     @property
-    def error(self) -> float | None:
-        """(MuJoCo / reference - 1) [-]."""
-        if self.mujoco is None or self.reference == 0:
-            return None
-        return self.mujoco / self.reference - 1.0
+    def value(self) -> float | None:
+        """Ours: the MuJoCo model's value (the report's column)."""
+        return self.mujoco
 
     @property
-    def ok(self) -> bool | None:
-        """Within the tolerance (None: not checked)."""
-        if self.rtol is None:
-            return None
-        if self.mujoco is None:
-            return False
-        if self.reference == 0:
-            return self.mujoco == 0
-        return abs(self.error or 0.0) <= self.rtol
+    def method(self) -> str:
+        """The analysis ours comes from."""
+        return self.analysis
 
 
 @dataclass(frozen=True)
-class GroundResonanceCheck:
+class GroundResonanceCheck(ComparedRows):
     """All ground-resonance comparisons of one validation run."""
 
     rows: tuple[GroundRow, ...]
     wall_s: float = 0.0
-
-    @property
-    def passed(self) -> bool:
-        """Every checked row within its tolerance."""
-        return all(r.ok is not False for r in self.rows)
 
     def summary(self) -> str:
         """One line: worst checked errors and pass/fail."""

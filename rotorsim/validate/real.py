@@ -33,6 +33,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotorsim.validate.results import Compared, ComparedRows
+
 __all__ = ["FEMBS7_RTOL", "FEMBS9_RTOL", "HINGED_RTOL", "ORDER_RTOL", "TAPERED_RTOL",
            "WRIGHT_FE_RTOL", "WRIGHT_MBS_RTOL", "WRIGHT_RAD_S", "RealRotorCheck", "RealRow",
            "check_real_rotors"]
@@ -51,7 +53,7 @@ _N_TAPERED = 10
 
 
 @dataclass(frozen=True)
-class RealRow:
+class RealRow(Compared):
     """One compared quantity.
 
     Attributes
@@ -83,34 +85,13 @@ class RealRow:
     source: str
     note: str = ""
 
-    @property
-    def error(self) -> float | None:
-        """(ours / reference - 1) [-]."""
-        if self.value is None or self.reference == 0:
-            return None
-        return self.value / self.reference - 1.0
-
-    @property
-    def ok(self) -> bool | None:
-        """Within the tolerance (None: not checked)."""
-        if self.rtol is None:
-            return None
-        if self.value is None or not math.isfinite(self.value):
-            return False
-        return abs(self.error or 0.0) <= self.rtol
-
 
 @dataclass(frozen=True)
-class RealRotorCheck:
+class RealRotorCheck(ComparedRows):
     """All real-rotor comparisons of one validation run."""
 
     rows: tuple[RealRow, ...]
     wall_s: float = 0.0
-
-    @property
-    def passed(self) -> bool:
-        """Every checked row within its tolerance."""
-        return all(r.ok is not False for r in self.rows)
 
     def summary(self) -> str:
         """One line: how many checks, the worst error of each method, pass/fail."""

@@ -18,8 +18,9 @@ from rotorsim.validate.ground import (
     EDGE_RTOL,
     PEAK_RTOL,
     GroundResonanceCheck,
+    GroundRow,
 )
-from rotorsim.validate.real import RealRotorCheck
+from rotorsim.validate.real import RealRotorCheck, RealRow
 from rotorsim.validate.results import (
     FAN_SPEEDS_HZ,
     FE_ATOL_HZ,
@@ -179,45 +180,46 @@ _GROUND_HEAD = ["case", "quantity", "reference", "route", "MuJoCo", "analysis", 
                 "tolerance [%]", "check"]
 
 
-def _ground_rows(g: GroundResonanceCheck) -> list[list[str]]:
-    return [[r.case, r.quantity, f"{r.reference:.7g}", r.source,
-             _f(r.mujoco, ".7g"), r.analysis, _f(None if r.error is None else r.error * 100,
-                                                 "+.4f"),
-             _f(None if r.rtol is None else r.rtol * 100, "g"), _ok(r.ok)] for r in g.rows]
+def _compared_rows(rows: Sequence[GroundRow | RealRow], note: bool = False) -> list[list[str]]:
+    """The ground-resonance and real-rotor rows: ours against a reference, a tolerance."""
+    return [[r.case, r.quantity, f"{r.reference:.7g}", r.source, _f(r.value, ".7g"), r.method,
+             _f(None if r.error is None else r.error * 100, "+.4f"),
+             _f(None if r.rtol is None else r.rtol * 100, "g"), _ok(r.ok),
+             *([r.note] if note and isinstance(r, RealRow) else [])] for r in rows]
+
+
+def _section(title: str, text: str, table: str) -> list[str]:
+    """A report section: its heading, a paragraph and a table."""
+    return [f"## {title}", "", text, "", table, ""]
 
 
 def _ground_markdown(g: GroundResonanceCheck) -> list[str]:
-    return ["## Ground resonance: Hammond (1974) rotor vs Coleman-Feingold and Deutsch", "",
-            "MuJoCo models of the Hammond cases (fixed-frame support, lag dampers); "
-            "`rotorsim.stability` picks the analysis (multiblade, rotating frame, Floquet; "
-            "`docs/linearisation.md`). References: Coleman and Feingold's model "
-            "(`reference/coleman_feingold.py`) and the exact damping boundary of its whirl "
-            f"quartic (`reference/deutsch.py`); band edges within {EDGE_RTOL * 100:g} %, "
-            f"peaks within {PEAK_RTOL * 100:g} %, the boundary within "
-            f"{BOUNDARY_RTOL * 100:g} %. Hammond's own figures were not found: the "
-            "references are the models (`docs/ground-resonance.md`).", "",
-            _md(_GROUND_HEAD, _ground_rows(g)), ""]
+    return _section(
+        "Ground resonance: Hammond (1974) rotor vs Coleman-Feingold and Deutsch",
+        "MuJoCo models of the Hammond cases (fixed-frame support, lag dampers); "
+        "`rotorsim.stability` picks the analysis (multiblade, rotating frame, Floquet; "
+        "`docs/linearisation.md`). References: Coleman and Feingold's model "
+        "(`reference/coleman_feingold.py`) and the exact damping boundary of its whirl "
+        f"quartic (`reference/deutsch.py`); band edges within {EDGE_RTOL * 100:g} %, "
+        f"peaks within {PEAK_RTOL * 100:g} %, the boundary within "
+        f"{BOUNDARY_RTOL * 100:g} %. Hammond's own figures were not found: the "
+        "references are the models (`docs/ground-resonance.md`).",
+        _md(_GROUND_HEAD, _compared_rows(g.rows)))
 
 
 _REAL_HEAD = ["case", "quantity", "reference", "source", "rotorsim", "method", "error [%]",
               "tolerance [%]", "check", "note"]
 
 
-def _real_rows(r: RealRotorCheck) -> list[list[str]]:
-    return [[x.case, x.quantity, f"{x.reference:.7g}", x.source, _f(x.value, ".7g"), x.method,
-             _f(None if x.error is None else x.error * 100, "+.4f"),
-             _f(None if x.rtol is None else x.rtol * 100, "g"), _ok(x.ok), x.note]
-            for x in r.rows]
-
-
 def _real_markdown(r: RealRotorCheck) -> list[str]:
-    return ["## Real rotors: the non-uniform and hinged fixtures, the FEMBS columns", "",
-            "Wright et al.'s rotating cantilever (FE and chain), the tapered table with a tip "
-            "mass (chain against the FE continuum, and its order), the rigid hinged blade "
-            "with a lag damper (closed forms), and the paper's FEMBS columns by the FE with "
-            "`FEMBS_OPTIONS`. Table 7's tolerance is what that assumption set reaches; the "
-            "note says which rows match the printed digit (the others need FEMBS's own section "
-            "inputs, `docs/fe-reference.md`).", "", _md(_REAL_HEAD, _real_rows(r)), ""]
+    return _section(
+        "Real rotors: the non-uniform and hinged fixtures, the FEMBS columns",
+        "Wright et al.'s rotating cantilever (FE and chain), the tapered table with a tip mass "
+        "(chain against the FE continuum, and its order), the rigid hinged blade with a lag "
+        "damper (closed forms), and the paper's FEMBS columns by the FE with `FEMBS_OPTIONS`. "
+        "Table 7's tolerance is what that assumption set reaches; the note says which rows "
+        "match the printed digit (the others need FEMBS's own section inputs, "
+        "`docs/fe-reference.md`).", _md(_REAL_HEAD, _compared_rows(r.rows, True)))
 
 
 def _csv(head: list[str], rows: list[list[str]]) -> str:
@@ -236,9 +238,9 @@ def report_files(report: ValidationReport) -> dict[str, str]:
     for t in report.tables:
         files[f"{t.name}.csv"] = _csv(_TABLE_HEAD, _table_rows(t))
     if report.ground is not None:
-        files["ground_resonance.csv"] = _csv(_GROUND_HEAD, _ground_rows(report.ground))
+        files["ground_resonance.csv"] = _csv(_GROUND_HEAD, _compared_rows(report.ground.rows))
     if report.real is not None:
-        files["real_rotors.csv"] = _csv(_REAL_HEAD, _real_rows(report.real))
+        files["real_rotors.csv"] = _csv(_REAL_HEAD, _compared_rows(report.real.rows, True))
     files["convergence.csv"] = "".join(
         f"# {c.label}\n" + _csv(_conv_head(c), _conv_rows(c)) for c in report.convergence)
     return files

@@ -51,6 +51,48 @@ EXCEPTED: dict[str, dict[int, str]] = {"table8_rotor4_n0": dict.fromkeys(
     "MBS checked against SIMPACK only")}
 
 
+class Compared:
+    """Mixin of a compared row with ``value``, ``reference`` and ``rtol``: its error and check."""
+
+    @property
+    def error(self) -> float | None:
+        """(ours / reference - 1) [-]."""
+        return relative_error(self.value, self.reference)  # type: ignore[attr-defined]
+
+    @property
+    def ok(self) -> bool | None:
+        """Within the tolerance (None: not checked)."""
+        return within(self.value, self.reference, self.rtol)  # type: ignore[attr-defined]
+
+
+class ComparedRows:
+    """Mixin of a set of :class:`Compared` ``rows``: passed when none fails."""
+
+    @property
+    def passed(self) -> bool:
+        """Every checked row within its tolerance."""
+        return all(r.ok is not False for r in self.rows)  # type: ignore[attr-defined]
+
+
+def relative_error(value: float | None, reference: float) -> float | None:
+    """(value / reference - 1) [-]; None without a value or for a zero reference."""
+    if value is None or reference == 0:
+        return None
+    return value / reference - 1.0
+
+
+def within(value: float | None, reference: float, rtol: float | None) -> bool | None:
+    """``value`` within ``rtol`` of ``reference`` (None: not checked; a zero reference
+    needs a zero value; a missing or non-finite value fails)."""
+    if rtol is None:
+        return None
+    if value is None or not np.isfinite(value):
+        return False
+    if reference == 0:
+        return value == 0
+    return abs(value / reference - 1.0) <= rtol
+
+
 @dataclass(frozen=True)
 class RowCheck:
     """One row of Tables 7-10 with our FE and MBS frequencies [Hz].
