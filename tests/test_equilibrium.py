@@ -73,3 +73,55 @@ def test_an_rk4_model_has_the_same_equilibrium(tmp_path):
     res = simulate(rotor, 4.0, 0.02, start="equilibrium", hold_s=0.0,
                    out=tmp_path / "run.mcap")
     assert res.status == "ok" and (tmp_path / "run.mcap").stat().st_size > 0
+
+
+FREE_HUB = """
+name = "free-hub"
+n_blades = 2
+
+[blade]
+length = 3.0
+n_bodies = 6
+dofs = ["flap", "lag"]
+root_offset = 0.4
+
+[blade.sections]
+station = [0.0, 1.0]
+mass_per_length = [12.0, 8.0]
+ea = [8e8, 8e8]
+ei_flap = [6e4, 7e4]
+ei_lag = [4e5, 9e5]
+gj = [9e4, 1e4]
+rot_inertia_flap = [0.008, 0.009]
+rot_inertia_lag = [0.05, 0.05]
+cg_offset = [0.012, -0.02]
+
+[hub]
+mass = 50.0
+stiffness = [1e6, 1e6, 0, 0, 0, 0]
+"""
+
+
+def test_free_hub_axes_with_a_mass_centre_offset():
+    """A hub given stiffness 0 on z and its rotations (left free by the builder) and a
+    blade whose mass centre is off its axis: the offset bends the blades at speed, the
+    Newton step met the free DOFs' singular Jacobian and numpy's bare "Singular matrix"
+    stopped the analysis (regression test). Reference: a balanced two-blade rotor puts
+    no net force on the hub, so the free axes stay at 0 and the equilibrium exists;
+    their double zeros are rigid modes, not 2.5e-9 Hz "oscillations"."""
+    from rotorsim import mbs_modes
+    from rotorsim.spec_toml import loads_toml
+
+    rotor = loads_toml(FREE_HUB)
+    model = build_model(rotor)
+    eq = equilibrium(model, 5.0)
+    assert eq.residual < 1e-8
+    names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(model.njnt)]
+    for axis in ("z", "rx", "ry", "rz"):
+        assert eq.qpos[names.index(f"hub/{axis}")] == pytest.approx(0.0, abs=1e-12)
+    lag = [n for n in names if n.endswith("/lag")]
+    assert max(abs(eq.qpos[names.index(n)]) for n in lag) > 1e-6  # the offset bent them
+    m = mbs_modes(rotor, 5.0, n_modes=8)
+    assert np.all(m.frequencies_hz > 1.0), m.frequencies_hz
+    assert m.aperiodic_eigenvalues.size == 4
+    assert np.all(np.abs(m.aperiodic_eigenvalues) < 1e-6)

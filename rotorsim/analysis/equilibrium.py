@@ -116,6 +116,34 @@ def _chord(model: mujoco.MjModel, data: mujoco.MjData, keep: np.ndarray, residua
     return residual, n
 
 
+def _newton_step(jac: np.ndarray, force: np.ndarray) -> np.ndarray:
+    """The Newton step J^-1 f, least squares where J is singular.
+
+    A DOF without a spring whose force does not change with position (a
+    hub axis given stiffness 0, which the builder leaves free) makes J
+    singular; the minimum-norm step leaves it where no force pushes it. It
+    raised numpy's bare "Singular matrix" on a rotor with such a hub and a
+    mass-centre offset (the offset's lag bending needs Newton steps).
+    """
+    try:
+        return np.linalg.solve(jac, force)
+    except np.linalg.LinAlgError:
+        return np.linalg.lstsq(jac, force, rcond=None)[0]
+
+
+def _free_dofs(model: mujoco.MjModel, keep: np.ndarray, jac: np.ndarray | None) -> str:
+    """``": free DOFs ..."`` naming the DOFs whose stiffness is 0 (empty if none)."""
+    if jac is None:
+        return ""
+    scale = float(np.max(np.abs(jac))) if jac.size else 0.0
+    free = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, int(model.dof_jntid[keep[i]]))
+            for i in range(len(keep)) if not np.max(np.abs(jac[i])) > 1e-12 * scale]
+    if not free:
+        return ""
+    return (f"; no stiffness on {', '.join(free)}: a force there (an unbalanced rotor) has no "
+            "equilibrium")
+
+
 def equilibrium(
     model: mujoco.MjModel,
     speed_hz: float,
@@ -216,7 +244,7 @@ def equilibrium(
             raise EquilibriumError(
                 f"equilibrium at {speed_hz} Hz did not converge in {max_iter} iterations "
                 f"(largest joint acceleration {residual:.3g}, tolerance {tol:.3g})"
-            )
+                + _free_dofs(model, keep, jac))
         data.qacc[:] = 0.0
         mujoco.mj_inverse(model, data)
         force = data.qfrc_inverse[keep].copy()
@@ -225,11 +253,12 @@ def equilibrium(
             # geometry changes little, so it still converges in a few steps.
             mujoco.mjd_inverseFD(model, data, 1e-6, 0, dfdq, None, None, None, None, None, None)
             jac = dfdq.T[np.ix_(keep, keep)]
-        data.qpos[keep] -= np.linalg.solve(jac, force)
+        data.qpos[keep] -= _newton_step(jac, force)
         it += 1
         new = _accel_residual(model, data, keep)
         if not math.isfinite(new):
-            raise EquilibriumError(f"equilibrium at {speed_hz} Hz diverged (NaN state)")
+            raise EquilibriumError(f"equilibrium at {speed_hz} Hz diverged (NaN state)"
+                                   + _free_dofs(model, keep, jac))
         residual = new
     return Equilibrium(
         speed_hz=float(speed_hz),

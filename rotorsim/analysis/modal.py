@@ -28,10 +28,10 @@ from rotorsim.blas import one_blas_thread
 from rotorsim.build.names import parse_dof
 from rotorsim.common.eigsolve import (
     DENSE_LIMIT,
-    REAL_TOL,
     EigenSolution,
     gyroscopic,
     is_oscillatory,
+    is_real,
     lowest_modes,
     rightmost,
 )
@@ -307,7 +307,7 @@ def _upper(lam: np.ndarray, vec: np.ndarray | None, complex_block: bool
     """
     if not complex_block:
         return lam, vec
-    real = ~is_oscillatory(lam) & ~is_oscillatory(lam.conj())
+    real = is_real(lam)
     flip = (lam.imag < 0) & ~real
     out = np.concatenate([np.where(flip, lam.conj(), lam), lam[real]])
     if vec is None:
@@ -545,7 +545,7 @@ def modes(lin: LinearSystem, n_modes: int = 20, eigen_method: str = "exact", *,
         # Beyond omega*dt = 1 the Euler step no longer resolves the mode.
         found &= np.abs(lam.imag) * lin.dt < 1.0
     osc = found & is_oscillatory(lam)
-    real = found & (np.abs(lam.imag) <= REAL_TOL * (np.abs(lam) + 1e-300))
+    real = found & is_real(lam)
     io = np.nonzero(osc)[0]
     io = io[np.lexsort((lam[io].real, lam[io].imag))][:n_modes]
     ir = np.nonzero(real)[0]

@@ -58,7 +58,7 @@ from rotorsim.analysis.periodic_setup import (
     linearise_at,
     setup,
 )
-from rotorsim.common.eigsolve import GROWTH_THRESHOLD, REAL_TOL, rightmost
+from rotorsim.common.eigsolve import GROWTH_THRESHOLD, is_oscillatory, is_real, rightmost
 from rotorsim.common.floquet import (
     floquet,
     fourier_interpolant,
@@ -337,11 +337,10 @@ def periodic_modes(model: mujoco.MjModel, speed_hz: float, *, analysis: str = "a
 def _keep(lam: np.ndarray, n_modes: int, valid: np.ndarray | None = None
           ) -> tuple[np.ndarray, np.ndarray]:
     """Indices of the oscillatory (Im > 0, lowest first) and the real (rightmost first) ones."""
-    mag = np.abs(lam) + 1e-300
     ok = np.ones(len(lam), dtype=bool) if valid is None else valid
-    osc = np.nonzero(ok & (lam.imag > REAL_TOL * mag))[0]
+    osc = np.nonzero(ok & is_oscillatory(lam))[0]
     osc = osc[np.lexsort((lam[osc].real, lam[osc].imag))][:n_modes]
-    real = np.nonzero(ok & (np.abs(lam.imag) <= REAL_TOL * mag))[0]
+    real = np.nonzero(ok & is_real(lam))[0]
     real = real[np.argsort(-lam[real].real, kind="stable")][:n_modes]
     return osc, real
 

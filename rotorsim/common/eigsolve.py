@@ -37,6 +37,7 @@ __all__ = [
     "EigenSolution",
     "gyroscopic",
     "is_oscillatory",
+    "is_real",
     "lowest_modes",
     "rightmost",
 ]
@@ -91,8 +92,20 @@ class EigenSolution:
 
 
 def is_oscillatory(lam: np.ndarray) -> np.ndarray:
-    """True where an eigenvalue has a frequency (Im > 0 beyond round-off)."""
-    return lam.imag > REAL_TOL * (np.abs(lam) + 1e-300)
+    """True where an eigenvalue has a frequency (Im > 0 beyond round-off).
+
+    An eigenvalue within :data:`NOISE_GROWTH` of 0 has none, whatever its
+    phase: a free DOF's double zero (a hub axis without a spring) comes out
+    as a pair +-i 1e-8 rad/s, which was listed as an oscillatory mode of
+    2.5e-9 Hz.
+    """
+    return (lam.imag > REAL_TOL * (np.abs(lam) + 1e-300)) & (np.abs(lam) > NOISE_GROWTH)
+
+
+def is_real(lam: np.ndarray) -> np.ndarray:
+    """True where an eigenvalue has no frequency: |Im| within round-off, or ~0 (see
+    :func:`is_oscillatory`); each member of a conjugate pair counts."""
+    return ~is_oscillatory(lam) & ~is_oscillatory(lam.conj())
 
 
 def _dense(matrix: np.ndarray, n_dof: int, vectors: bool = True) -> EigenSolution:
