@@ -125,3 +125,59 @@ def test_free_hub_axes_with_a_mass_centre_offset():
     assert np.all(m.frequencies_hz > 1.0), m.frequencies_hz
     assert m.aperiodic_eigenvalues.size == 4
     assert np.all(np.abs(m.aperiodic_eigenvalues) < 1e-6)
+
+
+ONE_BLADE_FREE_TILT = """
+name = "one-blade-free-tilt"
+n_blades = 1
+
+[blade]
+length = 7.396
+n_bodies = 16
+dofs = ["flap", "lag"]
+root_offset = 0.339
+
+[blade.sections]
+station = [0.0, 0.265, 0.573, 1.0]
+mass_per_length = [7.739349, 12.274002, 12.073619, 8.291478]
+ea = [786760095.807949, 355577524.331234, 382868282.403767, 459739250.200784]
+ei_flap = [67332.581583, 41096.950395, 46887.947918, 40894.931348]
+ei_lag = [32090.060058, 650486.11739, 775478.181403, 89824.589307]
+gj = [91916.355516, 42491.168858, 37134.191142, 1794.135637]
+rot_inertia_flap = [0.009635, 0.007999, 0.004132, 0.000535]
+rot_inertia_lag = [0.069249, 0.042905, 0.025747, 0.008666]
+twist_deg = [13.44209, 13.254016, -9.489088, 12.227054]
+cg_offset = [-0.003472, -0.019181, -0.010639, 0.003933]
+
+[blade.hinge]
+offset = 0.450
+dofs = ["flap", "lag", "pitch"]
+lag_stiffness = 10000.0
+lag_damping = 500
+pitch_stiffness = 1000.0
+
+[hub]
+mass = 50.0
+stiffness = [1e6, 1e6, 0, 0, 0, 0]
+"""
+
+
+def test_newton_backtracks_where_the_full_step_overshoots():
+    """One twisted blade with an offset mass centre on a hub free to tilt (a random
+    description found by fuzzing): full Newton steps overshot and the equilibrium at
+    2 Hz stopped after 25 iterations (regression test). Reference: the equilibrium's
+    own definition, zero joint accelerations, checked on a fresh forward pass."""
+    from rotorsim.spec_toml import loads_toml
+
+    model = build_model(loads_toml(ONE_BLADE_FREE_TILT))
+    eq = equilibrium(model, 2.0)
+    data = mujoco.MjData(model)
+    data.qpos[:], data.qvel[:] = eq.qpos, eq.qvel
+    data.ctrl[0] = 2 * np.pi * 2.0
+    mujoco.mj_forward(model, data)
+    drive = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j)
+             for j in range(model.njnt)].index("drive")
+    assert np.max(np.abs(np.delete(data.qacc, drive))) < 1e-8
+    # Where it still fails, the error names the axes nothing holds.
+    with pytest.raises(EquilibriumError, match=r"no spring on hub/z, hub/rx, hub/ry, hub/rz"):
+        equilibrium(model, 5.0)

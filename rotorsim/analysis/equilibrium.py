@@ -131,17 +131,24 @@ def _newton_step(jac: np.ndarray, force: np.ndarray) -> np.ndarray:
         return np.linalg.lstsq(jac, force, rcond=None)[0]
 
 
-def _free_dofs(model: mujoco.MjModel, keep: np.ndarray, jac: np.ndarray | None) -> str:
-    """``": free DOFs ..."`` naming the DOFs whose stiffness is 0 (empty if none)."""
-    if jac is None:
-        return ""
-    scale = float(np.max(np.abs(jac))) if jac.size else 0.0
-    free = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, int(model.dof_jntid[keep[i]]))
-            for i in range(len(keep)) if not np.max(np.abs(jac[i])) > 1e-12 * scale]
+def _free_dofs(model: mujoco.MjModel, keep: np.ndarray) -> str:
+    """``"; the hub has no spring on ..."`` naming free hub and support axes (or "").
+
+    Hinges without springs are the blades' own (centrifugal stiffness holds
+    them); a hub or support axis without one is held by the centrifugal
+    forces alone, if at all, and an unbalanced rotor (one blade, an offset
+    mass centre) pushes it.
+    """
+    free = []
+    for i in keep:
+        j = int(model.dof_jntid[i])
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) or ""
+        if name.startswith(("hub/", "support/")) and not model.jnt_stiffness[j] > 0:
+            free.append(name)
     if not free:
         return ""
-    return (f"; no stiffness on {', '.join(free)}: a force there (an unbalanced rotor) has no "
-            "equilibrium")
+    return (f"; no spring on {', '.join(free)}: only the centrifugal forces hold those axes, "
+            "and an unbalanced rotor may have no equilibrium there (give them stiffness)")
 
 
 def equilibrium(
@@ -244,7 +251,7 @@ def equilibrium(
             raise EquilibriumError(
                 f"equilibrium at {speed_hz} Hz did not converge in {max_iter} iterations "
                 f"(largest joint acceleration {residual:.3g}, tolerance {tol:.3g})"
-                + _free_dofs(model, keep, jac))
+                + _free_dofs(model, keep))
         data.qacc[:] = 0.0
         mujoco.mj_inverse(model, data)
         force = data.qfrc_inverse[keep].copy()
@@ -253,12 +260,27 @@ def equilibrium(
             # geometry changes little, so it still converges in a few steps.
             mujoco.mjd_inverseFD(model, data, 1e-6, 0, dfdq, None, None, None, None, None, None)
             jac = dfdq.T[np.ix_(keep, keep)]
-        data.qpos[keep] -= _newton_step(jac, force)
-        it += 1
+        step = _newton_step(jac, force)
+        start = data.qpos[keep].copy()
+        data.qpos[keep] = start - step
         new = _accel_residual(model, data, keep)
+        # Backtracking where the full step makes things worse (a stale chord
+        # Jacobian, axes only the centrifugal forces hold): the first of
+        # 1/2, 1/4, ... 1/64 of it that lowers the residual, else the full step.
+        for k in range(1, 7) if not new < residual else ():
+            data.qpos[keep] = start - step / 2.0**k
+            trial = _accel_residual(model, data, keep)
+            if trial < residual:
+                new = trial
+                break
+        else:
+            if not new < residual:
+                data.qpos[keep] = start - step
+                new = _accel_residual(model, data, keep)
+        it += 1
         if not math.isfinite(new):
             raise EquilibriumError(f"equilibrium at {speed_hz} Hz diverged (NaN state)"
-                                   + _free_dofs(model, keep, jac))
+                                   + _free_dofs(model, keep))
         residual = new
     return Equilibrium(
         speed_hz=float(speed_hz),
