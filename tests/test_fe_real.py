@@ -589,3 +589,24 @@ def test_fe_refuses_a_rotor_on_a_fixed_frame_support(capsys):
     assert err.count("\n") == 0 and "does not model" in err
     # Without the support it is the rotor on a rigid shaft, and that is solved.
     assert fe_modes(dataclasses.replace(rotor, support=None), 3.0).eigenvalues.size > 0
+
+
+def test_twisted_blade_bending_in_one_plane_is_refused(capsys):
+    """A twisted blade with blade.dofs = ["flap"]: the chain bends about the twisted
+    principal flap axis, the FE struck the rotor plane's v instead and answered for
+    another blade (flap 1 1.164 against the chain's 1.039 Hz on a fuzzed table;
+    regression test). Refused, one line naming the keys."""
+    from rotorsim.cli import main
+
+    twisted = ["blade.sections.twist_deg=[0, 5, 10, 15, 20]", "blade.dofs=['flap']"]
+    rotor = load_case(f"{CASES}/tapered-blade.toml", overrides=twisted)
+    with pytest.raises(ValueError, match=r"blade 0 is twisted and bends in flap only"):
+        fe_modes(rotor, 0.0, n_modes=4)
+    assert main(["modes", f"{CASES}/tapered-blade.toml", "--speed", "0", "--method", "fe",
+                 *(a for s in twisted for a in ("--set", s))]) == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1
+    # Untwisted, or with both bending kinds, the FE takes it.
+    fe_modes(load_case(f"{CASES}/tapered-blade.toml", overrides=["blade.dofs=['flap']"]), 0.0,
+             n_modes=4)
+    fe_modes(load_case(f"{CASES}/tapered-blade.toml", overrides=[
+        twisted[0], "blade.dofs=['flap', 'lag']"]), 0.0, n_modes=4)

@@ -127,6 +127,17 @@ def _check_args(rotor: RotorSpec, speed_hz: float, n_elements: int, n_modes: int
         raise ValueError(f"{rotor.name} stands on a fixed-frame support ([support]), which the "
                          "FE reference does not model: use the MuJoCo model (--method mbs), "
                          "or remove the support to analyse the rotor on a rigid shaft")
+    for k, blade in enumerate(rotor.blades):
+        table = blade.sections
+        twisted = table is not None and table.has("twist_deg") and any(table.twist_deg or ())
+        if twisted and ("flap" in blade.dofs) != ("lag" in blade.dofs):
+            # The chain then bends about the twisted principal axis alone; the
+            # FE would hold the rotor plane's v (or w) instead, another blade.
+            kept = "flap" if "flap" in blade.dofs else "lag"
+            raise ValueError(f"blade {k} is twisted and bends in {kept} only (blade.dofs "
+                             f"{list(blade.dofs)}): the chain then bends about the twisted "
+                             f"principal {kept} axis, which the FE reference cannot hold; keep "
+                             "both flap and lag, or use --method mbs")
     return speed
 
 
