@@ -23,21 +23,19 @@ def _two_axes(ax: Any) -> tuple[Any, list[Any]]:
     return ax.figure, [ax]
 
 
-def _fitted(result: Any, t: np.ndarray) -> tuple[np.ndarray, str, str, float]:
+def _fitted(result: Any) -> tuple[np.ndarray, str, str, float]:
     """The top panel's magnitude [m], legend, axis label and floor: what the fit is of.
 
-    The hub's in-plane displacement; for a rotor fitted on a blade
-    (``fit_signal`` ``"blade{K}/tip_lag"``, no hub motion) blade K's lag tip
-    deflection from its value before the perturbation, as the fit takes it.
-    The floor (a fraction of the largest value) keeps the magnitude's zeros,
+    The hub's in-plane displacement; for a replay fitted on a blade
+    (``fit_signal`` ``"blade{K}/tip_lag"``, no hub motion) the magnitude the
+    fit took (:attr:`rotorsim.sim.replay.ReplayResult.fit_amplitude`). The
+    floor (a fraction of the largest value) keeps the magnitude's zeros,
     where the lag swings through, from stretching the log scale.
     """
     signal = getattr(result, "fit_signal", "hub") or ""
     if signal.endswith("/tip_lag"):
-        k = int(signal.split("/")[0].removeprefix("blade"))
-        lag = np.asarray(result.tip)[:, k, 1]
-        i = max(int(np.searchsorted(t, result.perturb_time_s)) - 1, 0)
-        return (np.abs(lag - lag[i]), f"blade {k} |tip lag - before|",
+        k = signal.split("/")[0].removeprefix("blade")
+        return (result.fit_amplitude, f"blade {k} |tip lag - before|",
                 f"blade {k} tip lag [mm]", 1e-3)
     return (np.hypot(result.hub[:, 0], result.hub[:, 1]), "hub |(x, y)|",
             "hub displacement [mm]", 1e-6)
@@ -64,7 +62,7 @@ def plot_time(result: Any, ax: Any = None) -> tuple[Any, Any]:
     """
     fig, axs = _two_axes(ax)
     t = np.asarray(result.time)
-    r, label, ylabel, floor = _fitted(result, t)
+    r, label, ylabel, floor = _fitted(result)
     a = axs[0]
     pos = r > 0
     a.semilogy(t[pos], 1e3 * r[pos], lw=0.8, color="tab:blue", label=label)

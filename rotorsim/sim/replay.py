@@ -259,6 +259,14 @@ class ReplayResult(TrajectoryViews):
         """Time span of the logged samples [s]."""
         return float(self.time[-1] - self.time[0]) if self.time.size else 0.0
 
+    @property
+    def fit_amplitude(self) -> np.ndarray:
+        """(n,) magnitude [m] of :attr:`fit_signal` that the fit takes (zeros for ``""``)."""
+        if not self.fit_signal:
+            return np.zeros(self.time.size)
+        return _amplitude(self.fit_signal, self.time, self.perturb_time_s, self.support_radius,
+                          self.hub_radius, self.tip_lag)[0]
+
     def refit(self, window: tuple[float, float] | None = None,
               bin_s: float = DEFAULT_BIN_S) -> GrowthFit:
         """Fit the growth again over another window [s] (default as in :func:`replay`).
