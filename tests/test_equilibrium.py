@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import mujoco
 import numpy as np
 import pytest
 
-from rotorsim import EquilibriumError, build_model, equilibrium
+from rotorsim import EquilibriumError, build_model, equilibrium, load_case
 from rotorsim.examples import princeton_blade
+
+CASES = Path(__file__).parent / "cases"
 
 
 def test_newton_converges_and_stretches_the_blade(blade_model):
@@ -75,31 +78,6 @@ def test_an_rk4_model_has_the_same_equilibrium(tmp_path):
     assert res.status == "ok" and (tmp_path / "run.mcap").stat().st_size > 0
 
 
-FREE_HUB = """
-name = "free-hub"
-n_blades = 2
-
-[blade]
-length = 3.0
-n_bodies = 6
-dofs = ["flap", "lag"]
-root_offset = 0.4
-
-[blade.sections]
-station = [0.0, 1.0]
-mass_per_length = [12.0, 8.0]
-ea = [8e8, 8e8]
-ei_flap = [6e4, 7e4]
-ei_lag = [4e5, 9e5]
-gj = [9e4, 1e4]
-rot_inertia_flap = [0.008, 0.009]
-rot_inertia_lag = [0.05, 0.05]
-cg_offset = [0.012, -0.02]
-
-[hub]
-mass = 50.0
-stiffness = [1e6, 1e6, 0, 0, 0, 0]
-"""
 
 
 def test_free_hub_axes_with_a_mass_centre_offset():
@@ -110,9 +88,8 @@ def test_free_hub_axes_with_a_mass_centre_offset():
     no net force on the hub, so the free axes stay at 0 and the equilibrium exists;
     their double zeros are rigid modes, not 2.5e-9 Hz "oscillations"."""
     from rotorsim import mbs_modes
-    from rotorsim.spec_toml import loads_toml
 
-    rotor = loads_toml(FREE_HUB)
+    rotor = load_case(CASES / "free-hub-offset-cg.toml")
     model = build_model(rotor)
     eq = equilibrium(model, 5.0)
     assert eq.residual < 1e-8
@@ -127,39 +104,6 @@ def test_free_hub_axes_with_a_mass_centre_offset():
     assert np.all(np.abs(m.aperiodic_eigenvalues) < 1e-6)
 
 
-ONE_BLADE_FREE_TILT = """
-name = "one-blade-free-tilt"
-n_blades = 1
-
-[blade]
-length = 7.396
-n_bodies = 16
-dofs = ["flap", "lag"]
-root_offset = 0.339
-
-[blade.sections]
-station = [0.0, 0.265, 0.573, 1.0]
-mass_per_length = [7.739349, 12.274002, 12.073619, 8.291478]
-ea = [786760095.807949, 355577524.331234, 382868282.403767, 459739250.200784]
-ei_flap = [67332.581583, 41096.950395, 46887.947918, 40894.931348]
-ei_lag = [32090.060058, 650486.11739, 775478.181403, 89824.589307]
-gj = [91916.355516, 42491.168858, 37134.191142, 1794.135637]
-rot_inertia_flap = [0.009635, 0.007999, 0.004132, 0.000535]
-rot_inertia_lag = [0.069249, 0.042905, 0.025747, 0.008666]
-twist_deg = [13.44209, 13.254016, -9.489088, 12.227054]
-cg_offset = [-0.003472, -0.019181, -0.010639, 0.003933]
-
-[blade.hinge]
-offset = 0.450
-dofs = ["flap", "lag", "pitch"]
-lag_stiffness = 10000.0
-lag_damping = 500
-pitch_stiffness = 1000.0
-
-[hub]
-mass = 50.0
-stiffness = [1e6, 1e6, 0, 0, 0, 0]
-"""
 
 
 def test_newton_backtracks_where_the_full_step_overshoots():
@@ -167,9 +111,7 @@ def test_newton_backtracks_where_the_full_step_overshoots():
     description found by fuzzing): full Newton steps overshot and the equilibrium at
     2 Hz stopped after 25 iterations (regression test). Reference: the equilibrium's
     own definition, zero joint accelerations, checked on a fresh forward pass."""
-    from rotorsim.spec_toml import loads_toml
-
-    model = build_model(loads_toml(ONE_BLADE_FREE_TILT))
+    model = build_model(load_case(CASES / "one-blade-free-tilt.toml"))
     eq = equilibrium(model, 2.0)
     data = mujoco.MjData(model)
     data.qpos[:], data.qvel[:] = eq.qpos, eq.qvel
