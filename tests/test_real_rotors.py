@@ -217,6 +217,22 @@ def test_auto_perturbation_follows_the_hub():
         prepare_kick(explicit, load_case(TAPERED), cantilever, -1, 10, 1e-4)
 
 
+def test_undamped_blade_fit_is_no_growth(tmp_path):
+    """An undamped cantilevered blade rings; the beating of its lag modes fitted +0.0095
+    1/s over the default window with no warning (regression test). Reference: the
+    linear growth rate of the same model, 0 (1e-13): the fit now says its rate is
+    within the peaks' scatter."""
+    log = tmp_path / "t.mcap"
+    res = simulate(load_case(TAPERED).with_bodies(8), 3.0, 3.0, start="equilibrium",
+                   hold_s=0.5, out=log)
+    assert res.status == "ok" and abs(res.linear.rate_per_s) < 1e-9
+    rr = replay(log)
+    assert rr.fit.ok and rr.fit_signal == "blade0/tip_lag"
+    (warning,) = rr.fit_warnings()
+    assert "not distinguishable from 0" in warning
+    assert rr.to_dict()["fit_warnings"] == [warning]
+
+
 def test_progress_shows_the_run_length_as_its_end(capsys):
     """The bar ended "t = 1.000 / 0.999988 s": whole steps of 9.9e-5 s make the
     length 0.999988 s, printed with %g (regression test)."""

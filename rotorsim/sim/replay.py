@@ -286,7 +286,10 @@ class ReplayResult(TrajectoryViews):
 
         A window that starts in the spin-up fits the motion the drive's
         acceleration excites; one that starts before the perturbation fits
-        round-off (the hub is at rest until then).
+        round-off (the hub is at rest until then). A rate whose change of
+        ln(amplitude) over the window is within twice the peaks' scatter about
+        the line is no measured growth: the beating of modes that only ring
+        gave +0.0095 1/s on an undamped blade.
         """
         t0, t1 = self.fit_window_s
         if not self.fit.ok:
@@ -298,6 +301,12 @@ class ReplayResult(TrajectoryViews):
         if t0 < self.perturb_time_s:
             return [f"the fit window {t0:.4g} .. {t1:.4g} s starts before the perturbation at "
                     f"{self.perturb_time_s:.4g} s: its rate is not the rotor's growth"]
+        change = abs(self.fit.rate_per_s) * (t1 - t0)
+        if change < 2.0 * self.fit.rms_log_residual:
+            return [f"the fitted rate {self.fit.rate_per_s:.3g} 1/s changes ln(amplitude) by "
+                    f"{change:.2g} over {t0:.4g} .. {t1:.4g} s, within twice the peaks' scatter "
+                    f"about the line (rms {self.fit.rms_log_residual:.2g}): the growth is not "
+                    "distinguishable from 0 in this window"]
         return []
 
     def to_dict(self) -> dict[str, Any]:
