@@ -386,3 +386,14 @@ def test_cli_bad_input_is_one_line(extra, match, tmp_path, capsys, monkeypatch):
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and err.startswith("rotorsim: error:") and match in err
     assert not list(tmp_path.iterdir())  # nothing started, nothing written
+
+
+def test_neutral_margin_is_zero_not_minus_zero():
+    """A neutral rotor (largest growth 0.0) had margin -0.0, printed "margin -0 to -0"
+    and stored as -0.0 (regression test)."""
+    from rotorsim.analysis.maps.point import margin_of
+
+    m = margin_of([0.0, -0.5, None], [])
+    assert m == 0.0 and math.copysign(1.0, m) == 1.0
+    assert margin_of([0.2], [{"peak_growth_per_s": 0.3}]) == -0.3
+    assert margin_of([None], []) is None

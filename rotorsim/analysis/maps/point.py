@@ -94,7 +94,8 @@ def margin_of(growth: list[float | None], bands: list[dict[str, Any]]) -> float 
     unstable somewhere. None when no speed was solved.
     """
     values = [g for g in growth if g is not None] + [b["peak_growth_per_s"] for b in bands]
-    return -max(values) if values else None
+    # + 0.0: a neutral rotor's margin is 0, not -0 (printed "-0" and stored as -0.0).
+    return -max(values) + 0.0 if values else None
 
 
 def _least_stable_mode(modes: Any, growth: float, n_modes: int
