@@ -47,9 +47,7 @@ _REQUIRED = ("mass_per_length", "ea", "ei_flap", "ei_lag", "gj", "rot_inertia_fl
              "rot_inertia_lag")
 #: Optional columns: properties that may be negative (twist, cg offset) or
 #: that only draw the blade (chord, thickness), and the shear stiffness.
-_OPTIONAL = ("twist_deg", "cg_offset", "chord", "thickness", "ga")
-#: The optional columns of ``[blade.sections]`` (``--set`` may add one a case lacks).
-OPTIONAL_COLUMNS: tuple[str, ...] = _OPTIONAL
+OPTIONAL_COLUMNS: tuple[str, ...] = ("twist_deg", "cg_offset", "chord", "thickness", "ga")
 _SIGNED = ("twist_deg", "cg_offset")
 
 

@@ -131,6 +131,28 @@ def _newton_step(jac: np.ndarray, force: np.ndarray) -> np.ndarray:
         return np.linalg.lstsq(jac, force, rcond=None)[0]
 
 
+def _damped_step(model: mujoco.MjModel, data: mujoco.MjData, keep: np.ndarray,
+                 step: np.ndarray, residual: float) -> float:
+    """q -= step, backtracking where the full step makes things worse; the new residual.
+
+    Where the full step raises the residual (a stale chord Jacobian, axes only
+    the centrifugal forces hold), the first of 1/2, 1/4, ... 1/64 of it that
+    lowers the residual is taken; if none does, the full step.
+    """
+    start = data.qpos[keep].copy()
+    data.qpos[keep] = start - step
+    new = _accel_residual(model, data, keep)
+    if new < residual:
+        return new
+    for k in range(1, 7):
+        data.qpos[keep] = start - step / 2.0**k
+        trial = _accel_residual(model, data, keep)
+        if trial < residual:
+            return trial
+    data.qpos[keep] = start - step
+    return _accel_residual(model, data, keep)
+
+
 def _free_dofs(model: mujoco.MjModel, keep: np.ndarray) -> str:
     """``"; the hub has no spring on ..."`` naming free hub and support axes (or "").
 
@@ -260,23 +282,7 @@ def equilibrium(
             # geometry changes little, so it still converges in a few steps.
             mujoco.mjd_inverseFD(model, data, 1e-6, 0, dfdq, None, None, None, None, None, None)
             jac = dfdq.T[np.ix_(keep, keep)]
-        step = _newton_step(jac, force)
-        start = data.qpos[keep].copy()
-        data.qpos[keep] = start - step
-        new = _accel_residual(model, data, keep)
-        # Backtracking where the full step makes things worse (a stale chord
-        # Jacobian, axes only the centrifugal forces hold): the first of
-        # 1/2, 1/4, ... 1/64 of it that lowers the residual, else the full step.
-        for k in range(1, 7) if not new < residual else ():
-            data.qpos[keep] = start - step / 2.0**k
-            trial = _accel_residual(model, data, keep)
-            if trial < residual:
-                new = trial
-                break
-        else:
-            if not new < residual:
-                data.qpos[keep] = start - step
-                new = _accel_residual(model, data, keep)
+        new = _damped_step(model, data, keep, _newton_step(jac, force), residual)
         it += 1
         if not math.isfinite(new):
             raise EquilibriumError(f"equilibrium at {speed_hz} Hz diverged (NaN state)"

@@ -563,20 +563,23 @@ def plan_blade(blade: BladeSpec) -> BladePlan:
         xp = p.station * blade.length
         j = max(i for i, s in enumerate(starts) if s <= xp + _STATION_TOL * blade.length)
         extra[j].append(_point_inertial(p, xp - starts[j]))
-    bodies, axial, largest = [], [], []
+    bodies = []
+    # The moving bodies (all but the welded inboard one): inertia about the
+    # axis, largest principal inertia, name, turned by a torsion joint.
+    moving: list[tuple[float, float, str, bool]] = []
     for (name, kind, pos, start, length, joints), pms in zip(raw, extra, strict=True):
         inertial = combine([_span(blade, start, length), *pms])
         if pms:
             check_triangle(inertial.inertia, name)
         if kind != "inboard":
-            axial.append(axial_inertia(inertial.mass, inertial.com, inertial.inertia))
-            largest.append(float(np.linalg.eigvalsh(inertial.inertia)[-1]))
+            moving.append((axial_inertia(inertial.mass, inertial.com, inertial.inertia),
+                           float(np.linalg.eigvalsh(inertial.inertia)[-1]), name,
+                           kind == "segment"))
         inertial = Inertial(inertial.mass, inertial.com, floored(inertial.inertia))
         chord, thick, tw = _drawing(blade, start, length)
         bodies.append(BodyPlan(name, kind, pos, start, length, inertial, joints, chord, thick,
                                tw))
+    axial, largest, body_names, twisting = (list(c) for c in zip(*moving, strict=True))
     pitch = blade.hinge is not None and "pitch" in blade.hinge.dofs
-    moving = [b for b in bodies if b.kind != "inboard"]
-    refuse_massless_torsion(axial, largest, [b.name for b in moving],
-                            [b.kind == "segment" for b in moving], blade.dofs, pitch)
+    refuse_massless_torsion(axial, largest, body_names, twisting, blade.dofs, pitch)
     return BladePlan(tuple(bodies), xh, d)

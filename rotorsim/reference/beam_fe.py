@@ -129,7 +129,7 @@ def _check_args(rotor: RotorSpec, speed_hz: float, n_elements: int, n_modes: int
                          "or remove the support to analyse the rotor on a rigid shaft")
     for k, blade in enumerate(rotor.blades):
         table = blade.sections
-        twisted = table is not None and table.has("twist_deg") and any(table.twist_deg or ())
+        twisted = table is not None and table.has("twist_deg") and any(table.twist_deg)
         if twisted and ("flap" in blade.dofs) != ("lag" in blade.dofs):
             # The chain then bends about the twisted principal axis alone; the
             # FE would hold the rotor plane's v (or w) instead, another blade.
